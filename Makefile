@@ -50,7 +50,7 @@ endif
 .DEFAULT_GOAL := all
 
 # ---- sources -------------------------------------------------------------
-LIB_SRCS := $(sort $(wildcard lib/*.c))
+LIB_SRCS := $(sort $(wildcard lib/*.c lib/*/*.c))
 # platform/platform.mk chooses the backend files for $(OS_KIND) and sets
 # PLATFORM_SRCS, PLATFORM_LIBS (and PLATFORM_PC_PRIVATE for qrt.pc).
 PLATFORM_SRCS :=

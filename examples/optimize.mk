@@ -6,7 +6,7 @@ OPT_COST_SEEDS ?= 3
 
 .PHONY: optimized-tables optimize-cost
 optimized-tables: $(B)/optimize-patterns$(EXE)
-	$(B)/optimize-patterns$(EXE) tables lib/optimized_tables.c $(OPT_SCALE) | tee $(B)/optimized-tables.md
+	$(B)/optimize-patterns$(EXE) tables lib/sampling/optimized_tables.c $(OPT_SCALE) | tee $(B)/optimized-tables.md
 
 optimize-cost: $(B)/optimize-patterns$(EXE)
 	$(B)/optimize-patterns$(EXE) cost $(OPT_COST_SECONDS) $(OPT_COST_SEEDS) | tee $(B)/optimize-cost.md

@@ -5,7 +5,7 @@
  * config: optional const struct qrt_jitter_config * (clock and wait hooks). */
 #define _POSIX_C_SOURCE 200809L
 #include "qrt/platform.h"
-#include "qrti_jitter.h"
+#include "entropy/qrti_jitter.h"
 
 #include <stdio.h>
 #include <string.h>

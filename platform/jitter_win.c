@@ -3,7 +3,7 @@
  * the low bits of the delta. qrt_backend_jitter and qrt_backend_jitter_busy,
  * see qrt/platform.h. config: optional const struct qrt_jitter_config *. */
 #include "qrt/platform.h"
-#include "qrti_jitter.h"
+#include "entropy/qrti_jitter.h"
 
 #include <stdio.h>
 #include <string.h>

@@ -1,6 +1,6 @@
-/* Tests for the star and L2 discrepancies (lib/discrepancy_star.c,
- * lib/discrepancy_l2.c) and the exact orientation predicate
- * (lib/orient2d.c). References are written here from the definitions,
+/* Tests for the star and L2 discrepancies (lib/discrepancy/star.c,
+ * lib/discrepancy/l2.c) and the exact orientation predicate
+ * (lib/discrepancy/orient2d.c). References are written here from the definitions,
  * independently of the library's algorithms. */
 #include <stdarg.h>
 #include <stddef.h>

@@ -1,4 +1,4 @@
-/* Tests for the edge (halfplane) discrepancy (lib/discrepancy_edge.c): the
+/* Tests for the edge (halfplane) discrepancy (lib/discrepancy/edge.c): the
  * sweep against the O(N^3) method, both against a search over random lines
  * (written here from the definition, with its own area formula), and the
  * counterexample to "the worst edge passes through two points or corners". */

@@ -1,4 +1,4 @@
-/* The Intel 82802 firmware-hub RNG driver (lib/fwh.c) against a
+/* The Intel 82802 firmware-hub RNG driver (lib/entropy/fwh.c) against a
  * register-level model of the chip: present and healthy, absent, disabled
  * (the driver must enable it), never ready, slow to become ready, stuck
  * data. Register addresses and the 20 x 10 us polling budget are those of

@@ -1,5 +1,5 @@
-/* SP 800-90B health tests (lib/health.c), the source wrapper's failure
- * policy (lib/source.c) and the pool (lib/pool.c), with fault injection
+/* SP 800-90B health tests (lib/entropy/health.c), the source wrapper's failure
+ * policy (lib/entropy/source.c) and the pool (lib/entropy/pool.c), with fault injection
  * through the scripted backend in tests/common/mock_source.c. Every fault
  * case asserts that no byte derived from the faulty samples was delivered:
  * the caller's buffer, pre-filled with a canary, is all zero afterwards. */

@@ -1,4 +1,4 @@
-/* Tests for the multiply-with-carry generator (lib/mwc.c, lib/mwc_lanes.c).
+/* Tests for the multiply-with-carry generator (lib/rng/mwc.c, lib/rng/mwc_lanes.c).
  * Known answers come from tests/vectors/mwc_vectors.py (big integers). */
 #include <stdarg.h>
 #include <stddef.h>

@@ -1,4 +1,4 @@
-/* Tests for the MWC with output mixing (lib/mwcx.c, qrt/mwcx.h).
+/* Tests for the MWC with output mixing (lib/rng/mwcx.c, qrt/mwcx.h).
  * Known answers come from tests/vectors/mwcx_vectors.py (big integers). */
 #include <stdarg.h>
 #include <stddef.h>

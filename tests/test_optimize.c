@@ -1,4 +1,4 @@
-/* Tests for the Nelder-Mead pattern optimizer (lib/optimize.c). */
+/* Tests for the Nelder-Mead pattern optimizer (lib/discrepancy/optimize.c). */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>

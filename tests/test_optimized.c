@@ -1,4 +1,4 @@
-/* Tests for the shipped optimized patterns (lib/optimized_tables.c): the
+/* Tests for the shipped optimized patterns (lib/sampling/optimized_tables.c): the
  * recorded discrepancies are recomputed, and each pattern beats every one
  * of 50 uniform random sets of its size on the edge discrepancy. */
 #include <stdarg.h>

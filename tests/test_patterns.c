@@ -1,4 +1,4 @@
-/* Tests for the sampling patterns (lib/patterns.c). Cell membership is
+/* Tests for the sampling patterns (lib/sampling/patterns.c). Cell membership is
  * decided exactly with fma(); Poisson-disk distances are checked on all
  * pairs with exact integer arithmetic written here, independently of the
  * library's; best-candidate is replayed by a brute-force search. */

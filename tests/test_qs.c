@@ -1,4 +1,4 @@
-/* Tests for the quasi-spectral sampler (lib/qs.c). */
+/* Tests for the quasi-spectral sampler (lib/sampling/qs.c). */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>

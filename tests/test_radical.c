@@ -1,4 +1,4 @@
-/* Tests for the radical inverse (lib/radical.c). Known answers come from
+/* Tests for the radical inverse (lib/sampling/radical.c). Known answers come from
  * tests/vectors/radical_vectors.py (Python fractions); the brute-force
  * reference below is an independent digit loop on arbitrary-precision
  * integers with its own long division. */

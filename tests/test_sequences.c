@@ -1,5 +1,5 @@
 /* Tests for Halton and Hammersley points (lib/halton.c) and, when built,
- * Sobol' and PMJ02 (lib/sobol.c, lib/pmj02.c). */
+ * Sobol' and PMJ02 (lib/sampling/sobol.c, lib/sampling/pmj02.c). */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>

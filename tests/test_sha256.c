@@ -1,4 +1,4 @@
-/* SHA-256 (lib/sha256.c) against FIPS 180-2 Appendix B and hashlib vectors
+/* SHA-256 (lib/entropy/sha256.c) against FIPS 180-2 Appendix B and hashlib vectors
  * (tests/vectors/sha256_vectors.py), plus qrt_wipe(). */
 #include <stdarg.h>
 #include <stddef.h>

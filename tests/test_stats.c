@@ -1,5 +1,5 @@
 /*
- * Tests of lib/stats_*.c against brute-force references written here
+ * Tests of the files in lib/stats/ against brute-force references written here
  * (bit-by-bit FIPS counting, rngtest's bookkeeping simulated bit by bit,
  * ent's per-byte double arithmetic, tuple counting by sorting, predictors
  * with direct-indexed tables), SciPy values, and synthetic sources whose

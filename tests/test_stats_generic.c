@@ -1,10 +1,10 @@
 /*
  * The portable (non-POPCNT) FIPS kernel, which x86 builds never select:
- * lib/stats_fips.c compiled here with QRT_NO_SIMD, checked against a
+ * lib/stats/fips.c compiled here with QRT_NO_SIMD, checked against a
  * bit-by-bit count. Its qrt_fips_* definitions take the place of libqrt.a's.
  */
 #define QRT_NO_SIMD 1
-#include "stats_fips.c"
+#include "stats/fips.c"
 
 #include <setjmp.h>
 #include <stdarg.h>

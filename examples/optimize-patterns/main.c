@@ -1,5 +1,5 @@
 /*
- * optimize-patterns: regenerates lib/optimized_tables.c with qrt_optimize()
+ * optimize-patterns: regenerates lib/sampling/optimized_tables.c with qrt_optimize()
  * and measures what accuracy costs in optimizer time.
  *
  *   optimize-patterns tables OUT.c [SCALE]   patterns for N = 4, 8, 16, 64, 256

@@ -2,7 +2,7 @@
 #include <math.h>
 
 #include "qrt/discrepancy.h"
-#include "discrepancy_internal.h"
+#include "qrti_discrepancy.h"
 
 static const double corner[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
 

@@ -2,7 +2,7 @@
 #include <math.h>
 
 #include "qrt/discrepancy.h"
-#include "discrepancy_internal.h"
+#include "qrti_discrepancy.h"
 
 /* Neumaier's compensated sum: the closed forms subtract O(1) sums to get an
  * O(1/n) result, so plain summation would lose digits as n grows. */

@@ -5,7 +5,7 @@
 #include "qrt/optimize.h"
 #include "qrt/discrepancy.h"
 #include "qrt/mwc.h"
-#include "discrepancy_internal.h"
+#include "qrti_discrepancy.h"
 
 struct run {
 	const struct qrt_opt_params *p;

@@ -1,6 +1,6 @@
 /* Private helpers shared by lib/discrepancy*.c (not installed). */
-#ifndef QRTI_DISCREPANCY_INTERNAL_H
-#define QRTI_DISCREPANCY_INTERNAL_H
+#ifndef QRTI_DISCREPANCY_H
+#define QRTI_DISCREPANCY_H
 
 #include <stddef.h>
 #include <stdint.h>

@@ -1,9 +1,9 @@
-/* Sorting and input checks for the discrepancy code: see discrepancy_internal.h. */
+/* Sorting and input checks for the discrepancy code: see qrti_discrepancy.h. */
 #include <math.h>
 #include <string.h>
 
 #include "qrt/discrepancy.h"
-#include "discrepancy_internal.h"
+#include "qrti_discrepancy.h"
 
 /* Bottom-up merge sort, ping-ponging between the two arrays. Runs of 16 are
  * first sorted by insertion. */

@@ -3,7 +3,7 @@
 #include <string.h>
 
 #include "qrt/discrepancy.h"
-#include "discrepancy_internal.h"
+#include "qrti_discrepancy.h"
 
 static int check_n(const double *p, size_t n, double *out)
 {

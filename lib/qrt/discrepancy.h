@@ -80,7 +80,7 @@ QRT_API size_t qrt_discrepancy_star2d_scratch_size(size_t n);
  * 2D star discrepancy of n points (x, y) interleaved, exact, in
  * O(n log^2 n) amortized time: a sweep over x with a kinetic segment tree
  * over y that keeps max_y (n*x*y - count) and max_y (count - n*x*y) as x
- * grows (see lib/discrepancy_star.c).
+ * grows (see lib/discrepancy/star.c).
  */
 QRT_API int qrt_discrepancy_star2d(const double *pts, size_t n, void *scratch,
 				   size_t scratch_size, double *out);

@@ -1,6 +1,6 @@
 /* Multiply-with-carry generator: see qrt/mwc.h and docs/mwc.md. */
 #include "qrt/mwc.h"
-#include "mwc_inner.h"
+#include "qrti_mwc.h"
 
 #define MASK32 UINT64_C(0xffffffff)
 

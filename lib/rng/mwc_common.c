@@ -1,5 +1,5 @@
-/* Helpers shared by qrt_mwc and qrt_mwcx: see mwc_inner.h. */
-#include "mwc_inner.h"
+/* Helpers shared by qrt_mwc and qrt_mwcx: see qrti_mwc.h. */
+#include "qrti_mwc.h"
 
 uint64_t qrti_mix64(uint64_t s)
 {

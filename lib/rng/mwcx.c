@@ -1,6 +1,6 @@
 /* Multiply-with-carry with output mixing: see qrt/mwcx.h and docs/mwc.md. */
 #include "qrt/mwcx.h"
-#include "mwc_inner.h"
+#include "qrti_mwc.h"
 
 #define MASK32 UINT64_C(0xffffffff)
 

@@ -1,7 +1,7 @@
 /* Private helpers shared by the multiply-with-carry generators (qrt_mwc,
- * qrt_mwcx). Not installed; definitions in lib/mwc_common.c. */
-#ifndef QRT_MWC_INNER_H
-#define QRT_MWC_INNER_H
+ * qrt_mwcx). Not installed; definitions in lib/rng/mwc_common.c. */
+#ifndef QRTI_MWC_H
+#define QRTI_MWC_H
 
 #include <stdint.h>
 

@@ -2,7 +2,7 @@
 #include "qrt/patterns.h"
 #include "qrt/mwc.h"
 #include "qrti_sampling.h"
-#include "poisson_dirs.h"
+#include "poisson_tables.h"
 
 
 /*

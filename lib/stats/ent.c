@@ -3,7 +3,7 @@
 #include <string.h>
 
 #include "qrt/stats.h"
-#include "stats_internal.h"
+#include "qrti_stats.h"
 
 /* see qrt/stats.h */
 void qrt_ent_init(qrt_ent *e)

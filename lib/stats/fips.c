@@ -2,7 +2,7 @@
 #include <string.h>
 
 #include "qrt/stats.h"
-#include "stats_internal.h"
+#include "qrti_stats.h"
 
 /* The run counting is popcount-bound: on x86 a second copy compiled for the
  * POPCNT instruction is chosen at run time (CPUID bit 23 of ECX). */

@@ -1,6 +1,6 @@
 /* Private helpers shared by lib/stats_*.c (not installed). */
-#ifndef QRTI_STATS_INTERNAL_H
-#define QRTI_STATS_INTERNAL_H
+#ifndef QRTI_STATS_H
+#define QRTI_STATS_H
 
 #include <float.h>
 #include <stdint.h>

@@ -3,7 +3,7 @@
 #include <string.h>
 
 #include "qrt/stats.h"
-#include "stats_internal.h"
+#include "qrti_stats.h"
 
 #define Z99 2.576 /* the standard's 99% normal quantile, as printed there */
 

@@ -1,5 +1,5 @@
 /*
- * Portable checks of the MWC generator (lib/mwc.c, lib/mwc_lanes.c): every
+ * Portable checks of the MWC generator (lib/rng/mwc.c, lib/rng/mwc_lanes.c): every
  * known answer of tests/vectors/mwc_kat.h (Python big integers) on every
  * path this build has, and a bit-identity run of each path against the
  * portable reference. The cmocka twin is tests/test_mwc.c.

@@ -1,5 +1,5 @@
 /*
- * Portable checks of qrt_mwcx (lib/mwcx.c, lib/mwc_lanes.c): the known
+ * Portable checks of qrt_mwcx (lib/rng/mwcx.c, lib/rng/mwc_lanes.c): the known
  * answers of tests/vectors/mwcx_kat.h (Python big integers) on every path
  * and kernel this build has, and bit identity against the portable step.
  * The cmocka twin is tests/test_mwcx.c. Registered in runner.c as X(mwcx).

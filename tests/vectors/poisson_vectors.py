@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Known answers for the boundary Poisson-disk method (QRT_POISSON_BOUNDARY),
-computed independently of lib/patterns.c: the MWC generator from big
+computed independently of lib/sampling/patterns.c: the MWC generator from big
 integers (x_k = a^k z0 mod p, low 32 bits), the rule "keep a candidate when
 its squared integer distance to every point kept so far is >= ceil(r 2^31)^2"
 decided by brute force over all points (no grid), torus wrap by min(d, 2^31 - d).

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Generates lib/radical_tables.h, the const tables behind lib/radical.c.
+"""Generates lib/sampling/radical_tables.h, the const tables behind lib/sampling/radical.c.
 
 Everything is exact integer arithmetic in Python:
   - the first 1024 primes (sieve), and for each base b the number of base-b
@@ -18,7 +18,7 @@ import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-OUT = os.path.join(HERE, "..", "..", "lib", "radical_tables.h")
+OUT = os.path.join(HERE, "..", "..", "lib", "sampling", "radical_tables.h")
 NPRIMES = 1024
 CHUNK_MAX = 4096
 

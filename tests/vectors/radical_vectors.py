@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Known answers for qrt's radical inverse (lib/radical.c).
+"""Known answers for qrt's radical inverse (lib/sampling/radical.c).
 
 Independent of the C code: phi_b(i) is built digit by digit as a Python
 Fraction (exact), rounded to double by Python's correctly rounded int/int

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """SHA-256 known answers for lengths around every padding boundary.
 
-Independent of lib/sha256.c: Python's hashlib. Message k of length n is
+Independent of lib/entropy/sha256.c: Python's hashlib. Message k of length n is
 bytes((i * 131 + n * 7 + 1) & 255 for i in range(n)). Writes
 tests/vectors/sha256_kat.h; --check compares instead. The FIPS 180-2
 Appendix B examples are hard-wired in tests/test_sha256.c from the

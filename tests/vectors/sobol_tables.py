@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Generates lib/sobol_tables.h from data/new-joe-kuo-6.1024.txt.
+"""Generates lib/sampling/sobol_tables.h from data/new-joe-kuo-6.1024.txt.
 
 For dimension d with primitive polynomial degree s, coefficients a and
 initial m_1..m_s (Joe & Kuo's file format), the further m_k follow
@@ -15,7 +15,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
 DATA = os.path.join(ROOT, "data", "new-joe-kuo-6.1024.txt")
-OUT = os.path.join(ROOT, "lib", "sobol_tables.h")
+OUT = os.path.join(ROOT, "lib", "sampling", "sobol_tables.h")
 BITS = 32
 
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Known answers for qrt's Sobol' points (lib/sobol.c).
+"""Known answers for qrt's Sobol' points (lib/sampling/sobol.c).
 
 Built a second way from data/new-joe-kuo-6.1024.txt: the direction
 integers come from the recurrence written as polynomial arithmetic over
