@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # qrt - one GNU Makefile for the library, the tools, the tests and the
 # cross builds. `make help` lists the targets.
 #

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # make demo: the main job. Shows each part of qrt working on this machine.
 # Output: the terminal, and files under $B/demo/ (named as they are written).
 set -eu

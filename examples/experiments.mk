@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The talk's two rendering experiments (docs/experiments.md):
 #   make experiments        256x256; tables in $(B)/experiments/*.txt,
 #                           images in $(B)/experiments/*.pgm

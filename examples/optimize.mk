@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Optimized patterns (examples/optimize-patterns): regenerate the shipped
 # tables, and measure discrepancy reached against optimizer time (N = 16).
 OPT_SCALE ?= 1

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Link settings for the programs in examples/. They time themselves with
 # clock_gettime, which MinGW provides in winpthreads; it is linked
 # statically so qrt.exe runs without an extra DLL beside it.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Error messages and version: see qrt/common.h. */
 #include "qrt/common.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Private: reason-text builders for the core (no stdio in lib/). */
 #ifndef QRTI_TEXT_H
 #define QRTI_TEXT_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Reason-text builders: see qrti_text.h. */
 #include "qrti_text.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* HID-class entropy devices through hidapi (hidraw): qrt_backend_hid, see
  * qrt/platform.h. config: optional const struct qrt_hid_config *. */
 #include "qrt/platform.h"

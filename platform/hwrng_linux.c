@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Linux /dev/hwrng backend: qrt_backend_hwrng, see qrt/platform.h.
  * config: optional const struct qrt_hwrng_config * (paths, I/O hooks). */
 #define _POSIX_C_SOURCE 200809L

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Sleep-jitter and busy-loop jitter backends (POSIX): qrt_backend_jitter and
  * qrt_backend_jitter_busy, see qrt/platform.h. The talk's clock-interrupt
  * trick: the time a 1 ms sleep really takes varies with interrupt and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Sleep-jitter and busy-loop jitter backends for Windows: the talk's
  * PentiumNoise() (slide 4): QueryPerformanceCounter around Sleep(1), keep
  * the low bits of the delta. qrt_backend_jitter and qrt_backend_jitter_busy,

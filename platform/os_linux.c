@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The operating system's generator on Linux, getrandom(2), as a reference
  * source: qrt_backend_os, see qrt/platform.h. config: unused (NULL). */
 #define _DEFAULT_SOURCE

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The operating system's generator on Windows, BCryptGenRandom with the
  * system-preferred RNG, as a reference source: qrt_backend_os, see
  * qrt/platform.h. config: unused (NULL). */

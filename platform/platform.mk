@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # platform/platform.mk - entropy backends compiled into libqrt for $(OS_KIND).
 # One file per backend; registry_*.c lists the ones this target has.
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* RDRAND backend (x86, x86-64): qrt_backend_rdrand, see qrt/platform.h.
  * config: optional const struct qrt_rdrand_config * (instruction hook). */
 #include "qrt/platform.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The backends of a Linux build: see qrt/platform.h. */
 #include "qrt/platform.h"
 

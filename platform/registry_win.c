@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The backends of a Windows build (no hwrng, usb, hid): see qrt/platform.h. */
 #include "qrt/platform.h"
 

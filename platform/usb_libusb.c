@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* USB bulk-endpoint entropy devices through libusb-1.0: qrt_backend_usb,
  * see qrt/platform.h. config: optional const struct qrt_usb_config *
  * (a profile; NULL picks the first profile whose device is attached). */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* RDRAND / RDSEED on a CPU that is not x86: both report ENOTSUP.
  * See qrt/platform.h. */
 #include "qrt/platform.h"

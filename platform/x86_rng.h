@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Private to platform/rdrand.c and platform/rdseed.c: CPUID feature bits
  * and the RDRAND / RDSEED instructions for i386 and x86-64 (GCC, clang). */
 #ifndef QRTP_X86_RNG_H

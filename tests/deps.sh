@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # Installs the Debian packages named on the command line that are not yet
 # installed. Idempotent: with nothing missing it changes nothing. Packages
 # with an :i386 suffix enable the i386 architecture first (for -m32 tests).

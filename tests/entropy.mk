@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # tests/entropy.mk - checks of the entropy sources that are not plain cmocka
 # binaries: the SciPy cross-check of the health-test cutoffs and the
 # umockdev end-to-end USB/HID tests.

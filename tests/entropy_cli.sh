@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # Exit codes and output contract of `qrt entropy` (docs/man/qrt.1):
 # --list exits 0 with one line per source; a failing or absent source
 # exits 1 with one stderr line and nothing on stdout; an unknown name or

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # Checks a staged `make install`: the headers, both libraries, qrt.pc and
 # the tools are there, and a program builds against them with pkg-config.
 set -eu

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # qrt mwc --raw byte-stream checks (run by make check).
 CHECK_EXTRA += mwc-raw-check
 .PHONY: mwc-raw-check

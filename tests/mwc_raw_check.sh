@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # Checks `qrt mwc --raw`: the byte stream is the little-endian encoding of
 # the decimal outputs (scalar), of the 32-lane row-major sequence computed
 # independently with Python big integers (--lanes), for both generators

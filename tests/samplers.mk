@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Samplers (radical inverse, sequences, patterns, spatial maps, qs):
 # the CLI script test runs in make check; the exhaustive 2^32 float test
 # is its own target (about 30 s of CPU).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The platform backends: RDRAND/RDSEED, /dev/hwrng, sleep and busy-loop
  * jitter, getrandom. Each runs against the machine's real instruction or
  * device (skipped, with the reason printed, where absent) and against

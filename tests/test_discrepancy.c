@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Tests for the star and L2 discrepancies (lib/discrepancy/star.c,
  * lib/discrepancy/l2.c) and the exact orientation predicate
  * (lib/discrepancy/orient2d.c). References are written here from the definitions,

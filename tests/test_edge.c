@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Tests for the edge (halfplane) discrepancy (lib/discrepancy/edge.c): the
  * sweep against the O(N^3) method, both against a search over random lines
  * (written here from the definition, with its own area formula), and the

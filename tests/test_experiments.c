@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Tests for the experiment scenes (examples/scenes/): the zone-plate
  * references against each other, the fan's exact coverage against brute
  * force and a conservation law, hard geometric cases, and that a sampler

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The Intel 82802 firmware-hub RNG driver (lib/entropy/fwh.c) against a
  * register-level model of the chip: present and healthy, absent, disabled
  * (the driver must enable it), never ready, slow to become ready, stuck

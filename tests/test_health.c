@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* SP 800-90B health tests (lib/entropy/health.c), the source wrapper's failure
  * policy (lib/entropy/source.c) and the pool (lib/entropy/pool.c), with fault injection
  * through the scripted backend in tests/common/mock_source.c. Every fault

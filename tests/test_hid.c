@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The hidapi backend (platform/hid_hidapi.c) end to end through the real
  * hidapi (hidraw), with a HID device presented by umockdev:
  * tests/umockdev/hid-rng.umockdev (by hand), hid-rng.ioctl (report

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Tests for the multiply-with-carry generator (lib/rng/mwc.c, lib/rng/mwc_lanes.c).
  * Known answers come from tests/vectors/mwc_vectors.py (big integers). */
 #include <stdarg.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Tests for the MWC with output mixing (lib/rng/mwcx.c, qrt/mwcx.h).
  * Known answers come from tests/vectors/mwcx_vectors.py (big integers). */
 #include <stdarg.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Tests for the Nelder-Mead pattern optimizer (lib/discrepancy/optimize.c). */
 #include <stdarg.h>
 #include <stddef.h>

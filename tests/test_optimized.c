@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Tests for the shipped optimized patterns (lib/sampling/optimized_tables.c): the
  * recorded discrepancies are recomputed, and each pattern beats every one
  * of 50 uniform random sets of its size on the edge discrepancy. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Tests for the sampling patterns (lib/sampling/patterns.c). Cell membership is
  * decided exactly with fma(); Poisson-disk distances are checked on all
  * pairs with exact integer arithmetic written here, independently of the

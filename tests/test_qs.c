@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Tests for the quasi-spectral sampler (lib/sampling/qs.c). */
 #include <stdarg.h>
 #include <stddef.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Tests for the radical inverse (lib/sampling/radical.c). Known answers come from
  * tests/vectors/radical_vectors.py (Python fractions); the brute-force
  * reference below is an independent digit loop on arbitrary-precision

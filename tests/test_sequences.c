@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Tests for Halton and Hammersley points (lib/halton.c) and, when built,
  * Sobol' and PMJ02 (lib/sampling/sobol.c, lib/sampling/pmj02.c). */
 #include <stdarg.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* SHA-256 (lib/entropy/sha256.c) against FIPS 180-2 Appendix B and hashlib vectors
  * (tests/vectors/sha256_vectors.py), plus qrt_wipe(). */
 #include <stdarg.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Tests for the spatial maps (lib/sampling/spatial.c): bijection on every cell for
  * small grids, inverse pairs on random cells up to 2^32 x 2^32, Hilbert
  * adjacency, and each map against a bit-by-bit reference. */

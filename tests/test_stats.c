@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Tests of the files in lib/stats/ against brute-force references written here
  * (bit-by-bit FIPS counting, rngtest's bookkeeping simulated bit by bit,

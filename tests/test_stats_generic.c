@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * The portable (non-POPCNT) FIPS kernel, which x86 builds never select:
  * lib/stats/fips.c compiled here with QRT_NO_SIMD, checked against a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The libusb backend (platform/usb_libusb.c) end to end through the real
  * libusb-1.0, with a ChaosKey-like device presented by umockdev:
  * tests/umockdev/chaoskey.umockdev (written by hand) and the replayed bulk

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * discrepancy-compare: star, edge and L2-star discrepancy of every 2D
  * sampler at N = 16, 64, 256, 1024, 4096 (mean and standard deviation over

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qrt-selftest: the batteries over a buffer (see assess.h). */
 #include <math.h>
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qrt-selftest: running the batteries over a buffer of samples. */
 #ifndef QRT_SELFTEST_ASSESS_H
 #define QRT_SELFTEST_ASSESS_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qrt-selftest --file: a file's bytes as ent and rngtest see them, plus
  * the SP 800-90B estimators on its first --samples bytes. */
 #include <errno.h>

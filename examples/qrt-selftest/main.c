@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt-selftest: finds the entropy sources of this build, runs their
  * start-up health test, collects samples and runs the batteries (FIPS 140-2

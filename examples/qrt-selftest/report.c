@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qrt-selftest: the table and the JSON report (schema in qrt-selftest(1)). */
 #include <math.h>
 #include <stdio.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qrt-selftest: options and the two modes. */
 #ifndef QRT_SELFTEST_H
 #define QRT_SELFTEST_H

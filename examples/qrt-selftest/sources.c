@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qrt-selftest without --file: every entropy source of this build. */
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Shared helpers for the qrt subcommands: see cli.h. */
 #include "cli.h"
 

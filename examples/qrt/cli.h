@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Shared helpers for the qrt command-line tool's subcommands. */
 #ifndef QRT_CLI_H
 #define QRT_CLI_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qrt discrepancy: the discrepancy of a point set read from a file. */
 #include <errno.h>
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qrt entropy: list the entropy sources and write their output. */
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qrt index: print a spatial map i -> (j, k) for every cell. */
 #include <stdio.h>
 #include <string.h>

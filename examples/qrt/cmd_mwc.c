@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qrt mwc: print or stream multiply-with-carry outputs. */
 #include <stdio.h>
 #include <string.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qrt optimize: a discrepancy-optimized N-point pattern (Nelder-Mead). */
 #include <stdio.h>
 #include <stdlib.h>

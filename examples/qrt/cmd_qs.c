@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qrt qs: print one pixel's quasi-spectral samples. */
 #include <stdio.h>
 #include <stdlib.h>

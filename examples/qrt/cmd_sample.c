@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qrt sample: print a point set or sequence, one point per line. */
 #include <math.h>
 #include <stdio.h>

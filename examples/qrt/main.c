@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qrt: the command-line tool. Each subcommand lives in its own cmd_*.c. */
 #include <stdio.h>
 #include <string.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Point-set input and output for the qrt tool: see points_in.h. */
 #include <errno.h>
 #include <math.h>

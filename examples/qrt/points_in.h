@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Reading point sets (one point per line) for qrt discrepancy / optimize. */
 #ifndef QRT_POINTS_IN_H
 #define QRT_POINTS_IN_H

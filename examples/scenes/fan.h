@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * scenes/fan.h - the spinning-fan scene of slides 37-41: B blades rotating
  * about the image centre during the shutter interval t in [0, 1); a pixel's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * scenes/report.h - what both experiment programs share: PGM output, error
  * statistics and small option parsing. Hosted code (stdio, POSIX clock).

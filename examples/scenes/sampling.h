@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * scenes/sampling.h - per-pixel sample sets for the experiments, built only
  * from libqrt's public samplers (patterns.h, sequences.h, qs.h).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * scenes/zoneplate.h - the zone-plate scene of slides 11-25 and 34:
  * f(x, y) = sin(x^2 + y^2), box-filtered over square pixels, and two

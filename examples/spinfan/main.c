@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * spinfan: the motion-blur experiment of slides 37-41. Renders a spinning
  * fan with 16 samples per pixel over (x, y, t) by each technique, compares

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * zoneplate: the 2D experiment of slides 11-25 and 34. Renders the zone
  * plate sin(x^2 + y^2) with 16 box-filtered samples per pixel by each

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Edge (halfplane) discrepancy: see qrt/discrepancy.h and docs/discrepancy.md. */
 #include <math.h>
 

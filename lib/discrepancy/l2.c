@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* L2 discrepancies by their closed forms: see qrt/discrepancy.h. */
 #include <math.h>
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Nelder-Mead pattern optimizer: see qrt/optimize.h. */
 #include <math.h>
 #include <string.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Exact orientation predicate: see qrt/discrepancy.h (qrt_orient2d). */
 #include <math.h>
 #include <string.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Private helpers shared by lib/discrepancy*.c (not installed). */
 #ifndef QRTI_DISCREPANCY_H
 #define QRTI_DISCREPANCY_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Sorting and input checks for the discrepancy code: see qrti_discrepancy.h. */
 #include <math.h>
 #include <string.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Star discrepancy in 1, 2 and d dimensions: see qrt/discrepancy.h. */
 #include <math.h>
 #include <string.h>

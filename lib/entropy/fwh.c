@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Intel 82802 firmware-hub RNG, bare metal: see qrt/fwh.h. */
 #include "qrt/fwh.h"
 #include "qrt/platform.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* SP 800-90B continuous health tests: see qrt/health.h. */
 #include "qrt/health.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Portable timer test and sampling for the jitter backends: see
  * qrti_jitter.h and qrt/platform.h. */
 #include "qrti_jitter.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Entropy pool: see qrt/pool.h. */
 #include "qrt/pool.h"
 #include "qrt/sha256.h"

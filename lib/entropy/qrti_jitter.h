@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Private: the portable half of the jitter backends (timer test and
  * sampling over the clock/wait hooks); platform/jitter_posix.c and
  * platform/jitter_win.c supply the real clocks and the backend tables. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* SHA-256 (FIPS 180-4) and qrt_wipe(): see qrt/sha256.h. */
 #include "qrt/sha256.h"
 

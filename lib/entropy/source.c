@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The entropy source wrapper (health tests, conditioning): see qrt/source.h. */
 #include "qrt/source.h"
 #include "qrt/sha256.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/common.h - conventions shared by every qrt module: error codes,
  * the export marker and the library version.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/discrepancy.h - how uniform is a point set (slides 8-10, 26-27).
  *

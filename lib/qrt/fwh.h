@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/fwh.h - the Intel 82802 firmware-hub RNG (the "840 chip set" RNG of
  * slide 3), bare-metal driver. Register addresses and the polling budget

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/health.h - SP 800-90B section 4.4 continuous health tests.
  *

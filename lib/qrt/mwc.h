@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/mwc.h - lag-1 multiply-with-carry generator (slides 5-6 of the talk).
  *

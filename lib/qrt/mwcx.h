@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/mwcx.h - lag-1 multiply-with-carry with an output mixing step.
  *

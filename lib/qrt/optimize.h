@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/optimize.h - discrepancy-optimized point patterns (slides 28-34):
  * Nelder-Mead downhill simplex over the 2N coordinates of an N-point

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/optimized.h - edge-discrepancy-optimized N-point patterns in the unit
  * square (slides 29-32), found by qrt_optimize() and shipped as constant

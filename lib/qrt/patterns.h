@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/patterns.h - 2D (and d-dimensional) sampling patterns of the unit
  * square (slides 13-24 of the talk): uniform random, jittered, N-rooks /

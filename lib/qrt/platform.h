@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/platform.h - the entropy backends this build has, and their configs.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/pool.h - combines the healthy entropy sources into a seed.
  *

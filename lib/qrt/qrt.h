@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* qrt/qrt.h - includes every public qrt header. */
 #ifndef QRT_QRT_H
 #define QRT_QRT_H

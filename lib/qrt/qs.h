@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/qs.h - the quasi-spectral sampler of slides 36-37: a jittered pattern
  * for the pixel area with the sample index correlated to the position

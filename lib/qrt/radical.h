@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/radical.h - radical inverse phi_b(i) in every prime base up to the
  * 1024th prime (8161), for every 64-bit index, in double and float, plain

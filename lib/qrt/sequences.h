@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/sequences.h - low-discrepancy sequences in any dimension: Halton,
  * Hammersley (slide 10), Sobol' with Owen scrambling, and progressive

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/sha256.h - SHA-256 (FIPS 180-4), the conditioning hash of the entropy
  * sources. Portable C99, caller-owned state, no allocation. Tested against

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/source.h - the entropy source interface (slides 3-4 of the talk).
  *

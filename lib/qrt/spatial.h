@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/spatial.h - spatial indexing maps between an index i and a cell (j, k)
  * of a 2^m x 2^m grid (slide 37 of the talk), in both directions.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * qrt/stats.h - statistical batteries for entropy sources: the FIPS 140-2
  * block tests (as Debian's rngtest counts them), the statistics of Fourmilab's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Multiply-with-carry generator: see qrt/mwc.h and docs/mwc.md. */
 #include "qrt/mwc.h"
 #include "qrti_mwc.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Helpers shared by qrt_mwc and qrt_mwcx: see qrti_mwc.h. */
 #include "qrti_mwc.h"
 

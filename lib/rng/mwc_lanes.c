@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Multi-lane MWC batch fills: see qrt/mwc.h and qrt/mwcx.h. */
 #include "qrt/mwc.h"
 #include "qrt/mwcx.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Multiply-with-carry with output mixing: see qrt/mwcx.h and docs/mwc.md. */
 #include "qrt/mwcx.h"
 #include "qrti_mwc.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Private helpers shared by the multiply-with-carry generators (qrt_mwc,
  * qrt_mwcx). Not installed; definitions in lib/rng/mwc_common.c. */
 #ifndef QRTI_MWC_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Sampling patterns: see qrt/patterns.h. */
 #include "qrt/patterns.h"
 #include "qrt/mwc.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Progressive multi-jittered (0,2) sequences: see qrt/sequences.h. */
 #include "qrt/sequences.h"
 #include "qrt/mwc.h"

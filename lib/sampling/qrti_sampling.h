@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Private helpers shared by the sampling modules (not installed). */
 #ifndef QRTI_SAMPLING_H
 #define QRTI_SAMPLING_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Quasi-spectral sampler: see qrt/qs.h. */
 #include "qrt/qs.h"
 #include "qrt/patterns.h"

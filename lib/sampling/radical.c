@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Radical inverse, plain and scrambled: see qrt/radical.h; Halton and
  * Hammersley points: see qrt/sequences.h. */
 #include "qrt/radical.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Sobol' points with Owen scrambling: see qrt/sequences.h. */
 #include "qrt/sequences.h"
 #include "qrti_sampling.h"

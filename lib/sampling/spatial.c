@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Spatial indexing maps: see qrt/spatial.h. */
 #include "qrt/spatial.h"
 

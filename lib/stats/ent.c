@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The statistics of ent: see qrt/stats.h. */
 #include <math.h>
 #include <string.h>

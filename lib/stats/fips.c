@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* FIPS 140-2 block tests: see qrt/stats.h. */
 #include <string.h>
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* SP 800-90B section 5 IID tests: see qrt/stats.h. */
 #include <math.h>
 #include <string.h>

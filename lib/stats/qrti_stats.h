@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Private helpers shared by lib/stats_*.c (not installed). */
 #ifndef QRTI_STATS_H
 #define QRTI_STATS_H

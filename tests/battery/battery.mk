@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # make battery: statistical test suites (long; not part of check or CI).
 # tests/battery/run.sh does the running; this builds the TestU01 harness
 # when TestU01 is installed (Debian non-free libtestu01-0-dev). TestU01 is

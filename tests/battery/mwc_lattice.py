@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Why qrt_mwc fails Crush's 3-D tests: the lattice of its outputs.
 
 A lag-1 MWC with multiplier a and base b = 2^32 is z -> a*z mod p on

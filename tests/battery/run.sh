@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # make battery: the raw MWC stream through dieharder -a, then TestU01's
 # SmallCrush (and Crush with CRUSH=1) where TestU01 is installed.
 #

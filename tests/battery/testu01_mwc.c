@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * TestU01 harness for qrt's generators (run by tests/battery/run.sh).
  *

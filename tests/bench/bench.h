@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Shared timing helpers for tests/bench/bench_*.c (hosted, POSIX). */
 #ifndef QRT_BENCH_H
 #define QRT_BENCH_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Run time of every discrepancy algorithm against N (uniform random points
  * from qrt_mwc, powers of two from 64), brute force beside the fast

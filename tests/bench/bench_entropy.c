@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Entropy source throughput on this machine: raw (health-tested samples,
  * packed) and conditioned (SHA-256 output) bytes per second for every
  * available source, and the RDRAND path through qrt_source_read_raw()

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * bench_mwc: nanoseconds per 32-bit output of qrt's MWC paths against two
  * baselines written here (PCG32 XSH-RR and xoshiro128**), all in one run of

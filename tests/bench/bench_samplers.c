@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Samplers benchmark: points per second for every sampler, beside a
  * straightforward digit-loop radical inverse (the way most renderers write
  * it) measured in the same run. `make bench` prints the table. */

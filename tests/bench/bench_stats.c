@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Throughput of the batteries in lib/stats_*.c (make bench). */
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Script checks of `qrt discrepancy` / `qrt optimize` (exit codes, messages).
 CHECK_EXTRA += discrepancy-cli
 .PHONY: discrepancy-cli

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # Command-line checks of `qrt discrepancy` and `qrt optimize`: values, exit
 # codes and error messages that name the line. Usage: discrepancy_cli.sh QRT
 set -u

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # CLI checks for qrt sample / index / qs: output shape and the usage errors
 # (one line on stderr, exit code 2). $QRT is the qrt binary.
 set -u

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Scripted entropy backend for the tests: see mock_source.h. */
 #include "mock_source.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* A scripted entropy backend for the tests: sample i is a fixed function of
  * (seed, i), so a test knows every value the source produced, and faults
  * start at a chosen sample index. */

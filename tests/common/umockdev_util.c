@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* See umockdev_util.h. */
 #include <stdarg.h>
 #include <stddef.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Shared by tests/test_usb.c and tests/test_hid.c: the scenario a test
  * binary runs under umockdev-run (tests/entropy.mk sets it) and the LCG the
  * recordings were generated with (tests/umockdev/make_recordings.py). */

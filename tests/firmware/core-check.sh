@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # core-check.sh NM SIZE LIBM OBJ...: checks the cross-compiled core objects
 # keep the rules of lib/ that a compiler can see:
 #  - no global state: .data and .bss are empty in every object;

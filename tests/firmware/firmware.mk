@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # make firmware: the core (lib/*.c, lib/*/*.c) cross-built for a Cortex-M3 with
 # -ffreestanding, linked with the portable runner (tests/portable/) and run
 # under qemu's mps2-an385 board with semihosting. See docs/cross.md.

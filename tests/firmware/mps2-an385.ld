@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Memory map of qemu's -M mps2-an385 (Cortex-M3): 4 MiB of code RAM at 0
  * used as flash (the vector table must sit at 0), 4 MiB of RAM at
  * 0x20000000. The stack grows down from the top of RAM; newlib's heap

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Bare-metal start-up for the portable runner on a Cortex-M3 (qemu
  * -M mps2-an385): the vector table, a reset handler that sets up C

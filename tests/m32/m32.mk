@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The -m32 variant (make check ARCH=-m32 B=build/m32) on a machine whose
 # kernel cannot execute i386 programs (some VMs are built without, or boot
 # with ia32_emulation off: every i386 binary fails with "Exec format

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Portable checks of the MWC generator (lib/rng/mwc.c, lib/rng/mwc_lanes.c): every
  * known answer of tests/vectors/mwc_kat.h (Python big integers) on every

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Portable checks of qrt_mwcx (lib/rng/mwcx.c, lib/rng/mwc_lanes.c): the known
  * answers of tests/vectors/mwcx_kat.h (Python big integers) on every path

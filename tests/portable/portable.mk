@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # tests/portable/: the portable check runner (no cmocka, only printf).
 # Built and run on the host by `make check` (every variant: clang, -m32,
 # sanitizers), under Wine by `make win`, under qemu by `make firmware`.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tests/portable/prt.h - the portable check runner: no cmocka, no OS calls,
  * only printf. It runs hosted (Linux, -m32, sanitizers), on Windows under

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * The portable check runner (see prt.h and docs/cross.md). Prints one line
  * per check group, a detail line per failed check (the first few of each

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # verdict.sh LOG STATUS: the pass/fail decision for a portable runner's
 # output, shared by the host, Wine and qemu runs. Passes only when the
 # program's exit status is 0 and the last line of LOG is exactly

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Compares `qrt discrepancy` with scipy.stats.qmc.discrepancy.
 
 SciPy returns the SQUARED centered (CD), wrap-around (WD) and mixture (MD)

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Re-derives the Fresnel known answers in tests/test_experiments.c
 (fresnel_kat: int_0^x e^{it^2} dt) from SciPy and fails if any differs.
 

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Checks lib/entropy/health.c's SP 800-90B cutoffs against SciPy.
 
 Reads "window h_millibits alpha_log2 apt_cutoff rct_cutoff" lines (from

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Prints the health-test cutoff table computed by lib/entropy/health.c, one line
  * per case: "window h_millibits alpha_log2 apt_cutoff rct_cutoff". Read by
  * tests/scipy/health_cutoffs.py, which recomputes each with SciPy. */

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # SciPy comparison of the L2 discrepancies (tests/scipy/compare_discrepancy.py).
 # Needs Debian's python with SciPy, not the pyenv python3 on PATH.
 SCIPY_PYTHON ?= /usr/bin/python3

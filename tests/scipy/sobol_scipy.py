@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Compares `qrt sample sobol` (unscrambled) with SciPy's Sobol' generator.
 
 SciPy ships the same Joe-Kuo new-joe-kuo-6.21201 direction numbers; with

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The float [0,1) contract of qrt_radical_inverse_f() in base 2 over all
  * 2^32 indices below 2^32 (lib/sampling/radical.c). About 30 s of CPU on a 4 GHz
  * core, too long for make check: run by `make check-exhaustive`. */

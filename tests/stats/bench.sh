@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # Bench: qrt-selftest's batteries against rngtest and ent on the same
 # 100 MB file (MWC output), in the same run; the outputs must be identical.
 # Times are wall clock, best of $REPS runs (the file is in the page cache

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # Compares qrt's batteries with rngtest (rng-tools5) and ent on fixed files:
 # the same FIPS 140-2 counters, ent's report and CSV byte for byte.
 # usage: compare.sh BUILD_DIR PYTHON

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Writes the fixed input files on which qrt's batteries are compared with
 rngtest and ent (tests/stats/compare.sh). Deterministic: Python's seeded
 Mersenne Twister, big-integer bit operations, and run-length constructions

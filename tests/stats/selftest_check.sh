@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # qrt-selftest's contract: exit codes, JSON that parses and follows the
 # documented schema, --file verdicts, --dump, absent sources.
 # usage: selftest_check.sh BUILD_DIR PYTHON

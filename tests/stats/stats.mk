@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Statistical batteries (lib/stats/*.c, qrt-selftest): comparison with
 # rngtest (rng-tools5) and ent on fixed files, SciPy reference values, bench.
 DEB_PACKAGES += rng-tools5 ent python3-scipy hyperfine

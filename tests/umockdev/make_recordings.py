@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Writes the umockdev replay files for tests/test_usb.c and tests/test_hid.c.
 
 The device descriptions (*.umockdev) are written by hand; this script writes

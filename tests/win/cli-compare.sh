@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # cli-compare.sh "WINE-COMMAND" QRT.EXE HOST-QRT WORKDIR: the Windows CLI
 # must print exactly what the host CLI prints (the host's is checked
 # against the known answers by make check), in decimal and in --raw

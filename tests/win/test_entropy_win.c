@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Windows entropy backends under Wine or Windows, self-contained (no
  * cmocka): QueryPerformanceCounter around Sleep(1) and the busy loop
  * (platform/jitter_win.c) on the real clock, the same backends on injected

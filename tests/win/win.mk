@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # make win: the library, the portable runner and the qrt CLI cross-built
 # with mingw-w64 and run under Wine. See docs/cross.md.
 #
