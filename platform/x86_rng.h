@@ -4,34 +4,25 @@
 #ifndef QRTP_X86_RNG_H
 #define QRTP_X86_RNG_H
 
-#include <cpuid.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 
 #include "qrt/sha256.h" /* qrt_wipe */
+#include "qrti_cpu.h"
 
 /* CPUID.(EAX=1):ECX bit 30 */
 static inline int qrtp_cpu_has_rdrand(void)
 {
-	unsigned a, b, c, d;
-	if (!__get_cpuid(1, &a, &b, &c, &d))
-		return 0;
-	return (c >> 30) & 1u;
+	return (qrti_cpu_features() & QRTI_CPU_RDRAND) != 0;
 }
 
 /* CPUID.(EAX=7,ECX=0):EBX bit 18; leaf 7 must exist (max leaf >= 7). */
 static inline int qrtp_cpu_has_rdseed(int *leaf7)
 {
-	unsigned a, b, c, d;
-	*leaf7 = __get_cpuid_max(0, NULL) >= 7;
-	if (!*leaf7)
-		return 0;
-	__cpuid_count(7, 0, a, b, c, d);
-	(void)a;
-	(void)c;
-	(void)d;
-	return (b >> 18) & 1u;
+	uint32_t f = qrti_cpu_features();
+	*leaf7 = (f & QRTI_CPU_LEAF7) != 0;
+	return (f & QRTI_CPU_RDSEED) != 0;
 }
 
 /* One attempt; returns the carry flag. 32-bit builds have no 64-bit form,

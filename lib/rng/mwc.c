@@ -29,7 +29,7 @@ int qrt_mwc_seed(qrt_mwc *g, uint32_t x, uint32_t c)
 
 void qrt_mwc_seed64(qrt_mwc *g, uint64_t s)
 {
-	set_z(g, 1 + qrti_mix64(s) % (QRT_MWC_P - 1));
+	set_z(g, 1 + qrti_splitmix64(s) % (QRT_MWC_P - 1));
 }
 
 uint32_t qrt_mwc_u32(qrt_mwc *g)

@@ -2,7 +2,7 @@
 /* Helpers shared by qrt_mwc and qrt_mwcx: see qrti_mwc.h. */
 #include "qrti_mwc.h"
 
-uint64_t qrti_mix64(uint64_t s)
+uint64_t qrti_splitmix64(uint64_t s)
 {
 	uint64_t m = s + UINT64_C(0x9e3779b97f4a7c15);
 	m = (m ^ (m >> 30)) * UINT64_C(0xbf58476d1ce4e5b9);

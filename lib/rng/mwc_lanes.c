@@ -2,11 +2,11 @@
 /* Multi-lane MWC batch fills: see qrt/mwc.h and qrt/mwcx.h. */
 #include "qrt/mwc.h"
 #include "qrt/mwcx.h"
+#include "qrti_cpu.h"
 
 #if (defined(__GNUC__) || defined(__clang__)) && \
 	(defined(__i386__) || defined(__x86_64__)) && !defined(QRT_NO_SIMD)
 #define HAVE_X86_SIMD 1
-#include <cpuid.h>
 #include <immintrin.h>
 #endif
 
@@ -167,35 +167,16 @@ DEFINE_AVX512(fill_avx512_nt, AVX512_STREAM, _mm_sfence(), QRT_MWC_A, SAME)
 DEFINE_AVX512(fillx_avx512, AVX512_STOREU, (void)0, QRT_MWCX_A, AVX512_X)
 DEFINE_AVX512(fillx_avx512_nt, AVX512_STREAM, _mm_sfence(), QRT_MWCX_A, AVX512_X)
 
-static uint64_t xgetbv0(void)
-{
-	uint32_t lo, hi;
-	__asm__ volatile(".byte 0x0f, 0x01, 0xd0" : "=a"(lo), "=d"(hi) : "c"(0));
-	return ((uint64_t)hi << 32) | lo;
-}
-
-/* CPUID alone is not enough for AVX: the OS must also save the wider
- * registers on a context switch (OSXSAVE + XCR0), or the first AVX
- * instruction faults. */
+/* AVX needs OS support as well as CPUID: qrti_cpu_features() checks both. */
 static int cpu_has(int kernel)
 {
-	unsigned eax, ebx, ecx, edx;
-	uint64_t xcr0;
-	if (!__get_cpuid(1, &eax, &ebx, &ecx, &edx))
-		return 0;
+	uint32_t f = qrti_cpu_features();
 	if (kernel == QRT_MWC_KERNEL_SSE2)
-		return (edx >> 26) & 1;
-	if (!((ecx >> 27) & 1) || !((ecx >> 28) & 1))
-		return 0;
-	xcr0 = xgetbv0();
-	if ((xcr0 & 0x6) != 0x6)
-		return 0;
-	if (!__get_cpuid_count(7, 0, &eax, &ebx, &ecx, &edx))
-		return 0;
+		return (f & QRTI_CPU_SSE2) != 0;
 	if (kernel == QRT_MWC_KERNEL_AVX2)
-		return (ebx >> 5) & 1;
+		return (f & QRTI_CPU_AVX2) != 0;
 	if (kernel == QRT_MWC_KERNEL_AVX512)
-		return ((ebx >> 16) & 1) && (xcr0 & 0xe0) == 0xe0;
+		return (f & QRTI_CPU_AVX512F) != 0;
 	return 0;
 }
 #endif /* HAVE_X86_SIMD */

@@ -29,7 +29,7 @@ int qrt_mwcx_seed(qrt_mwcx *g, uint32_t x, uint32_t c)
 
 void qrt_mwcx_seed64(qrt_mwcx *g, uint64_t s)
 {
-	set_z(g, 1 + qrti_mix64(s) % (QRT_MWCX_P - 1));
+	set_z(g, 1 + qrti_splitmix64(s) % (QRT_MWCX_P - 1));
 }
 
 uint32_t qrt_mwcx_u32(qrt_mwcx *g)

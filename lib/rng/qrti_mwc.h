@@ -6,8 +6,9 @@
 
 #include <stdint.h>
 
-/* SplitMix64's finalizer: spreads nearby seeds over the whole cycle. */
-uint64_t qrti_mix64(uint64_t s);
+/* One SplitMix64 output step (add the golden gamma, then the finalizer):
+ * spreads nearby seeds over the whole cycle; 0 does not map to 0. */
+uint64_t qrti_splitmix64(uint64_t s);
 
 /* (u * v) mod p and (b^e) mod p for u, v, b < p < 2^64, in plain C99. */
 uint64_t qrti_mulmod(uint64_t u, uint64_t v, uint64_t p);

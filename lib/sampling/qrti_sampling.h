@@ -5,8 +5,9 @@
 
 #include <stdint.h>
 
-/* SplitMix64 finalizer: a 64-bit bijective mix. */
-static inline uint64_t qrti_mix64(uint64_t z)
+/* The SplitMix64 finalizer alone: a 64-bit bijection, 0 maps to 0 (compare
+ * qrti_splitmix64 in rng/qrti_mwc.h, a whole SplitMix64 output step). */
+static inline uint64_t qrti_splitmix64_mix(uint64_t z)
 {
 	z ^= z >> 30;
 	z *= UINT64_C(0xbf58476d1ce4e5b9);
@@ -19,7 +20,7 @@ static inline uint64_t qrti_mix64(uint64_t z)
 /* A hash of two words (order matters). */
 static inline uint64_t qrti_hash2(uint64_t a, uint64_t b)
 {
-	return qrti_mix64(a ^ qrti_mix64(b + UINT64_C(0x9e3779b97f4a7c15)));
+	return qrti_splitmix64_mix(a ^ qrti_splitmix64_mix(b + UINT64_C(0x9e3779b97f4a7c15)));
 }
 
 /*

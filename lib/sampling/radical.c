@@ -259,7 +259,7 @@ static inline uint32_t scramble_digit(uint32_t d, uint32_t b, unsigned j, int sc
 	if (scramble == QRT_SCRAMBLE_PERMUTE) {
 		return qrti_permute(d, b, qrti_hash2(seed ^ ((uint64_t)b << 32), j));
 	} else if (scramble == QRT_SCRAMBLE_OWEN) {
-		uint64_t z = qrti_mix64(*h);
+		uint64_t z = qrti_splitmix64_mix(*h);
 		uint32_t a = b > 2 ? 1u + (uint32_t)((z & 0xffffffffu) % (b - 1)) : 1u;
 		uint32_t c = (uint32_t)((z >> 32) % b);
 		*h = qrti_hash2(*h, (uint64_t)d + 1);

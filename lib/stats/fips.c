@@ -10,7 +10,7 @@
 #if (defined(__GNUC__) || defined(__clang__)) && \
 	(defined(__i386__) || defined(__x86_64__)) && !defined(QRT_NO_SIMD)
 #define HAVE_X86_POPCNT 1
-#include <cpuid.h>
+#include "qrti_cpu.h"
 #define KERNEL_INLINE static inline __attribute__((always_inline))
 #else
 #define KERNEL_INLINE static inline
@@ -125,8 +125,7 @@ static void count_popcnt(const uint8_t *block, qrt_fips_counts *c)
 
 static unsigned detect_kernel(void)
 {
-	unsigned a, b, c, d;
-	return __get_cpuid(1, &a, &b, &c, &d) && ((c >> 23) & 1);
+	return (qrti_cpu_features() & QRTI_CPU_POPCNT) != 0;
 }
 #else
 static unsigned detect_kernel(void)
