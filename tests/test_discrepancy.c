@@ -14,6 +14,7 @@
 
 #include "qrt/qrt.h"
 #include "qrt/discrepancy.h"
+#include "vectors/discrepancy_kat.h"
 
 #define TOL 1e-12
 
@@ -350,6 +351,84 @@ static void orient2d_exact(void **state)
 	}
 }
 
+/* Tie-heavy and subnormal sets against exact rational star discrepancies
+ * (tests/vectors/discrepancy_vectors.py): every algorithm that takes the
+ * set must give the exact value to the last bits. */
+static void star_exact_kat(void **state)
+{
+	size_t i;
+	unsigned char s[4096];
+	(void)state;
+	for (i = 0; i < sizeof star_kat / sizeof star_kat[0]; i++) {
+		const struct disc_kat *k = &star_kat[i];
+		double v = -1;
+		assert_int_equal(qrt_discrepancy_star_brute(k->pts, k->n, k->d, &v), 0);
+		if (fabs(v - k->value) > 1e-15)
+			fail_msg("%s: brute %.17g, exact %.17g", k->name, v, k->value);
+		if (k->d == 1) {
+			assert_int_equal(qrt_discrepancy_star1d(k->pts, k->n, s, sizeof s, &v), 0);
+			if (fabs(v - k->value) > 1e-15)
+				fail_msg("%s: star1d %.17g, exact %.17g", k->name, v, k->value);
+		}
+		if (k->d == 2) {
+			assert_int_equal(qrt_discrepancy_star2d(k->pts, k->n, s, sizeof s, &v), 0);
+			if (fabs(v - k->value) > 1e-15)
+				fail_msg("%s: star2d %.17g, exact %.17g", k->name, v, k->value);
+		}
+	}
+}
+
+/* The points of tests/vectors/discrepancy_vectors.py's l2_point(). */
+static double l2_point(size_t i, unsigned k, unsigned d)
+{
+	uint32_t h = (uint32_t)(i * d + k) * 2654435761u + 0x9E3779B9u;
+	if (h % 61 == 0)
+		return 0;
+	if (h % 67 == 0)
+		return 1;
+	return h * 0x1p-32;
+}
+
+/* L2 discrepancies where (19/12)^d overflows and 3^-d underflows, against
+ * 40-digit decimals: the value to 1e-11 relative (d rounded factors per
+ * product), or QRT_ERANGE exactly where the true value is not a normal
+ * double; never a NaN, an infinity or an underflowed 0. */
+static void l2_large_d(void **state)
+{
+	size_t i, j;
+	(void)state;
+	for (i = 0; i < sizeof l2_kat / sizeof l2_kat[0]; i++) {
+		const struct l2_kat *k = &l2_kat[i];
+		double *p = malloc(k->n * k->d * sizeof *p), v = -1, sq = -1, tol;
+		unsigned c;
+		assert_non_null(p);
+		for (j = 0; j < k->n; j++)
+			for (c = 0; c < k->d; c++)
+				p[j * k->d + c] = l2_point(j, c, k->d);
+		tol = 1e-11 * (1 + k->d / 1000.0);
+		assert_int_equal(qrt_discrepancy_l2((enum qrt_l2_kind)k->kind, p, k->n, k->d,
+						    NULL, &sq),
+				 k->sq_in_range ? 0 : QRT_ERANGE);
+		if (k->sq_in_range && !(fabs(sq - k->sq) <= tol * k->sq))
+			fail_msg("kind %d n %zu d %u: square %.17g, want %.17g", k->kind,
+				 k->n, k->d, sq, k->sq);
+		assert_int_equal(qrt_discrepancy_l2((enum qrt_l2_kind)k->kind, p, k->n, k->d,
+						    &v, NULL),
+				 k->disc_in_range ? 0 : QRT_ERANGE);
+		if (k->disc_in_range && !(fabs(v - k->disc) <= tol * k->disc))
+			fail_msg("kind %d n %zu d %u: %.17g, want %.17g", k->kind, k->n, k->d,
+				 v, k->disc);
+		/* both asked: ERANGE if either is out of range, nothing written */
+		v = sq = 42;
+		assert_int_equal(qrt_discrepancy_l2((enum qrt_l2_kind)k->kind, p, k->n, k->d,
+						    &v, &sq),
+				 k->sq_in_range && k->disc_in_range ? 0 : QRT_ERANGE);
+		if (!(k->sq_in_range && k->disc_in_range))
+			assert_true(v == 42 && sq == 42);
+		free(p);
+	}
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -361,6 +440,8 @@ int main(void)
 		cmocka_unit_test(bad_input_is_an_error),
 		cmocka_unit_test(l2_known_values),
 		cmocka_unit_test(orient2d_exact),
+		cmocka_unit_test(star_exact_kat),
+		cmocka_unit_test(l2_large_d),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -14,6 +14,7 @@
 
 #include "qrt/qrt.h"
 #include "qrt/discrepancy.h"
+#include "vectors/discrepancy_kat.h"
 
 #define TOL 1e-12
 
@@ -322,6 +323,22 @@ static void degenerate_sets(void **state)
 	}
 }
 
+/* Subnormal and tie-heavy sets (issue 13: the O(N^3) method gave 1 for
+ * (0.3,0.3), (0.3,0), (0.3,5e-324), true 0.82) against exact rational
+ * values from tests/vectors/discrepancy_vectors.py. */
+static void exact_rational_kat(void **state)
+{
+	size_t i;
+	(void)state;
+	for (i = 0; i < sizeof edge_kat / sizeof edge_kat[0]; i++) {
+		const struct disc_kat *k = &edge_kat[i];
+		double f = edge_fast(k->pts, k->n), b = edge_brute(k->pts, k->n);
+		if (fabs(f - k->value) > 1e-15 || fabs(b - k->value) > 1e-15)
+			fail_msg("%s: sweep %.17g, brute %.17g, exact %.17g", k->name, f, b,
+				 k->value);
+	}
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -330,6 +347,7 @@ int main(void)
 		cmocka_unit_test(sweep_matches_brute),
 		cmocka_unit_test(symmetric_images_agree),
 		cmocka_unit_test(degenerate_sets),
+		cmocka_unit_test(exact_rational_kat),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

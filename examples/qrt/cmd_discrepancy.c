@@ -118,10 +118,9 @@ int cmd_discrepancy(int argc, char **argv)
 	default: {
 		static const enum qrt_l2_kind kinds[] = { QRT_L2_STAR, QRT_L2_CENTERED,
 							  QRT_L2_WRAPAROUND, QRT_L2_MIXTURE };
-		double sq = 0;
-		rc = qrt_discrepancy_l2(kinds[m - M_L2STAR], pts.v, pts.n, pts.d, &v, &sq);
-		if (squared)
-			v = sq;
+		/* only the one printed: the other may be out of range (QRT_ERANGE) */
+		rc = qrt_discrepancy_l2(kinds[m - M_L2STAR], pts.v, pts.n, pts.d,
+					squared ? NULL : &v, squared ? &v : NULL);
 		break;
 	}
 	}

@@ -12,10 +12,19 @@ double qrti_left_area(const double *a, const double *b)
 	/* Clip the square (counter-clockwise) to the closed left halfplane.
 	 * Which corners are in comes from the exact predicate; a crossing on
 	 * an edge is placed by the rounded signed distances, clamped to the
-	 * edge, so the area is continuous in the line. */
+	 * edge, so the area is continuous in the line. The crossings depend
+	 * only on the direction of the line, so (dx, dy) is first scaled by a
+	 * power of two (exact) to a largest component in [0.5, 1): with
+	 * subnormal differences the products dy * (cx - ax) would underflow
+	 * and put the crossing on a corner. */
 	double poly[8][2], dx = b[0] - a[0], dy = b[1] - a[1], area = 0;
-	double dist[4];
-	int side[4], i, m = 0;
+	double dist[4], big = fabs(dx) > fabs(dy) ? fabs(dx) : fabs(dy);
+	int side[4], i, m = 0, ex;
+	if (big > 0) {
+		(void)frexp(big, &ex);
+		dx = ldexp(dx, -ex);
+		dy = ldexp(dy, -ex);
+	}
 	for (i = 0; i < 4; i++) {
 		side[i] = qrt_orient2d(a, b, corner[i]);
 		dist[i] = dx * (corner[i][1] - a[1]) - dy * (corner[i][0] - a[0]);

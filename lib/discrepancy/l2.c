@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* L2 discrepancies by their closed forms: see qrt/discrepancy.h. */
+#include <float.h>
 #include <math.h>
 
 #include "qrt/discrepancy.h"
@@ -55,14 +56,139 @@ static double k2(enum qrt_l2_kind kind, double x, double y)
 	}
 }
 
+/* ---- numbers with a separate exponent ---------------------------------------
+ *
+ * In d dimensions the closed forms are differences of products of d factors
+ * (c0 = (13/12)^d, (19/12)^d, (4/3)^d or 3^-d, and one product per point or
+ * pair): they overflow from d of about 1600 to 9000, and L2-star's
+ * underflow from d of about 700, while the discrepancy itself is still a
+ * double. So each product is kept as m * 2^e (m renormalised with frexp)
+ * and the compensated sums carry an exponent of their own. Every factor is
+ * 0 or in [2^-55, 2] (1 - x for a double x < 1 is at least 2^-53), so 16
+ * factors never leave the double range between renormalisations. */
+#define RENORM_EVERY 16
+
+struct xnum {
+	double m;
+	long long e; /* value m * 2^e */
+};
+
+static void xnorm(struct xnum *x)
+{
+	int ex;
+	if (x->m == 0)
+		return;
+	x->m = frexp(x->m, &ex);
+	x->e += ex;
+}
+
+/* ldexp with a shift that may not fit an int: anything beyond 2200 bits is
+ * past the double range either way */
+static double ldexp_ll(double m, long long e)
+{
+	if (e > 2200)
+		e = 2200;
+	if (e < -2200)
+		e = -2200;
+	return ldexp(m, (int)e);
+}
+
+/* Neumaier sum of numbers m * 2^e, in units of 2^E with E the largest
+ * exponent added so far. */
+struct xsum {
+	struct csum c;
+	long long E;
+	int empty;
+};
+
+static void xadd(struct xsum *a, double m, long long e)
+{
+	if (e == a->E && !a->empty) { /* the usual case: no shift */
+		cadd(&a->c, m);
+		return;
+	}
+	if (m == 0)
+		return;
+	if (a->empty) {
+		a->E = e;
+		a->empty = 0;
+	} else if (e > a->E) {
+		a->c.s = ldexp_ll(a->c.s, a->E - e);
+		a->c.c = ldexp_ll(a->c.c, a->E - e);
+		a->E = e;
+	}
+	cadd(&a->c, ldexp_ll(m, e - a->E));
+}
+
+/* base^d by squaring, with the exponent kept apart */
+static struct xnum xpow(double base, unsigned d)
+{
+	struct xnum r = { 1, 0 }, b = { 0, 0 };
+	b.m = base;
+	xnorm(&b);
+	while (d) {
+		if (d & 1) {
+			r.m *= b.m;
+			r.e += b.e;
+			xnorm(&r);
+		}
+		d >>= 1;
+		if (d) {
+			b.m *= b.m;
+			b.e *= 2;
+			xnorm(&b);
+		}
+	}
+	return r;
+}
+
+/* One product as m * 2^e, from its factors f(k), k < d. */
+#define XPRODUCT(out, init, d, factor)                                        \
+	do {                                                                  \
+		unsigned k_ = 0, end_;                                        \
+		(out).m = (init);                                             \
+		(out).e = 0;                                                  \
+		if ((d) <= RENORM_EVERY) {                                    \
+			for (; k_ < (d); k_++)                                \
+				(out).m *= (factor);                          \
+			break;                                                \
+		}                                                             \
+		for (;;) {                                                    \
+			end_ = (d) - k_ > RENORM_EVERY ? k_ + RENORM_EVERY : (d); \
+			for (; k_ < end_; k_++)                               \
+				(out).m *= (factor);                          \
+			if (k_ == (d))                                        \
+				break;                                        \
+			xnorm(&(out));                                        \
+		}                                                             \
+	} while (0)
+
+/* v = m * 2^e as a double in the normal range, or QRT_ERANGE */
+static int xto_double(double m, long long e, double *v)
+{
+	int ex;
+	if (m == 0) {
+		*v = 0;
+		return 0;
+	}
+	m = frexp(m, &ex);
+	e += ex; /* v = m * 2^e, m in [0.5, 1) */
+	if (e > DBL_MAX_EXP || e - 1 < DBL_MIN_EXP - 1)
+		return QRT_ERANGE;
+	*v = ldexp(m, (int)e);
+	return 0;
+}
+
 int qrt_discrepancy_l2(enum qrt_l2_kind kind, const double *pts, size_t n,
 		       unsigned d, double *disc, double *disc_squared)
 {
-	struct csum s1 = { 0, 0 }, s2 = { 0, 0 };
-	double c0, sq, dn = (double)n;
+	struct xsum s1 = { { 0, 0 }, 0, 1 }, s2 = { { 0, 0 }, 0, 1 };
+	struct xsum tot = { { 0, 0 }, 0, 1 };
+	struct xnum c0, p;
+	double dn = (double)n, sqm, vd = 0, vs = 0;
+	long long sqe;
 	size_t i, j;
-	unsigned k;
-	int rc;
+	int rc, ex;
 	if (!pts || n == 0 || d == 0 || n > SIZE_MAX / d ||
 	    (unsigned)kind > (unsigned)QRT_L2_MIXTURE)
 		return QRT_EINVAL;
@@ -70,47 +196,67 @@ int qrt_discrepancy_l2(enum qrt_l2_kind kind, const double *pts, size_t n,
 		return rc;
 	switch (kind) {
 	case QRT_L2_STAR:
-		c0 = pow(1.0 / 3.0, (double)d);
+		c0 = xpow(1.0 / 3.0, d);
 		break;
 	case QRT_L2_CENTERED:
-		c0 = pow(13.0 / 12.0, (double)d);
+		c0 = xpow(13.0 / 12.0, d);
 		break;
 	case QRT_L2_WRAPAROUND:
-		c0 = -pow(4.0 / 3.0, (double)d);
+		c0 = xpow(4.0 / 3.0, d);
+		c0.m = -c0.m;
 		break;
 	default:
-		c0 = pow(19.0 / 12.0, (double)d);
+		c0 = xpow(19.0 / 12.0, d);
 		break;
 	}
 	if (kind != QRT_L2_WRAPAROUND)
 		for (i = 0; i < n; i++) {
-			double p = 1;
-			for (k = 0; k < d; k++)
-				p *= k1(kind, pts[i * d + k]);
-			cadd(&s1, p);
+			const double *a = pts + i * d;
+			XPRODUCT(p, 1.0, d, k1(kind, a[k_]));
+			xadd(&s1, p.m, p.e);
 		}
 	/* the pair sum is symmetric: diagonal once, each off-diagonal pair twice */
 	for (i = 0; i < n; i++) {
 		const double *a = pts + i * d;
-		double p = 1;
-		for (k = 0; k < d; k++)
-			p *= k2(kind, a[k], a[k]);
-		cadd(&s2, p);
+		XPRODUCT(p, 1.0, d, k2(kind, a[k_], a[k_]));
+		xadd(&s2, p.m, p.e);
 		for (j = i + 1; j < n; j++) {
 			const double *b = pts + j * d;
-			p = 2;
-			for (k = 0; k < d; k++)
-				p *= k2(kind, a[k], b[k]);
-			cadd(&s2, p);
+			XPRODUCT(p, 2.0, d, k2(kind, a[k_], b[k_]));
+			xadd(&s2, p.m, p.e);
 		}
 	}
-	/* L2-star: k1 carries the 1/2 per dimension, i.e. 2^(1-d) = 2 * 2^-d */
-	sq = c0 - 2.0 * cval(&s1) / dn + cval(&s2) / (dn * dn);
-	if (sq < 0)
-		sq = 0;
+	/* sq = c0 - 2 s1 / n + s2 / n^2 (L2-star: k1 carries the 1/2 per
+	 * dimension, i.e. 2^(1-d) = 2 * 2^-d) */
+	xadd(&tot, c0.m, c0.e);
+	if (!s1.empty) {
+		xadd(&tot, -2.0 * s1.c.s / dn, s1.E);
+		xadd(&tot, -2.0 * s1.c.c / dn, s1.E);
+	}
+	if (!s2.empty) {
+		xadd(&tot, s2.c.s / dn / dn, s2.E);
+		xadd(&tot, s2.c.c / dn / dn, s2.E);
+	}
+	sqm = tot.empty ? 0 : cval(&tot.c);
+	sqe = tot.E;
+	if (!(sqm > 0)) /* rounding made it negative */
+		sqm = 0;
+	if (disc_squared && (rc = xto_double(sqm, sqe, &vs)))
+		return rc;
+	if (disc && sqm > 0) {
+		/* sqrt(m 2^e) with e even */
+		sqm = frexp(sqm, &ex);
+		sqe += ex;
+		if (sqe % 2) {
+			sqm *= 2;
+			sqe -= 1;
+		}
+		if ((rc = xto_double(sqrt(sqm), sqe / 2, &vd)))
+			return rc;
+	}
 	if (disc_squared)
-		*disc_squared = sq;
+		*disc_squared = vs;
 	if (disc)
-		*disc = sqrt(sq);
+		*disc = vd;
 	return 0;
 }

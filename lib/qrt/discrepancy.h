@@ -108,6 +108,14 @@ enum qrt_l2_kind {
  * (O(n^2 d), compensated sums, no scratch). disc receives the discrepancy,
  * disc_squared its square; either may be NULL. A square that rounding made
  * negative (only possible at the 1e-16 level) is reported as 0.
+ *
+ * Every d is computed: the products are carried with an exponent of their
+ * own, so (19/12)^d overflowing (d > ~1500) or 3^-d underflowing (d > ~640)
+ * changes nothing. A result that is not a normal double (for random points
+ * the centered square passes DBL_MAX before d = 9000 and L2-star's square
+ * drops below DBL_MIN before d = 700) is QRT_ERANGE for the output that
+ * asked for it, and then neither output is written: ask only for the one
+ * you need.
  */
 QRT_API int qrt_discrepancy_l2(enum qrt_l2_kind kind, const double *pts,
 			       size_t n, unsigned d, double *disc,
