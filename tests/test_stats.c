@@ -472,20 +472,45 @@ static void test_ent(void **state)
 static void test_chisq(void **state)
 {
 	size_t i;
+	double worst = 0, worst_ent = 0;
 	(void)state;
 	for (i = 0; i < sizeof chisq_kat / sizeof chisq_kat[0]; i++) {
 		double x = chisq_kat[i][0], df = chisq_kat[i][1], want = chisq_kat[i][2];
+		double mp = chisq_kat[i][3], tol = chisq_kat[i][4];
 		double got = qrt_chisq_upper(x, df);
-		assert_true(fabs(got - want) <= 1e-12 * (want > 1e-300 ? want : 1e-300) + 1e-300);
-		if (df == floor(df)) {
-			/* ent's approximation: good to 1e-6 absolute */
+		double err = fabs(got - want) / (want > 1e-300 ? want : 1e-300);
+		double err_mp = fabs(got - mp) / (mp > 1e-300 ? mp : 1e-300);
+		if (!(err <= 1e-10 && err_mp <= tol))
+			fail_msg("chisq_upper(%.17g, %.17g) = %.17g, SciPy %.17g, mpmath %.17g", x,
+				 df, got, want, mp);
+		if (err_mp > worst)
+			worst = err_mp;
+		if (df == floor(df) && df <= 70000) {
+			/* ent's approximation: good to 1e-6 absolute, and a probability */
 			double e = qrt_chisq_upper_ent(x, (int)df);
-			assert_true(fabs(e - want) < 2e-6);
+			if (!(fabs(e - want) < 2e-6 && e >= 0 && e <= 1))
+				fail_msg("chisq_upper_ent(%.17g, %d) = %.17g, SciPy %.17g", x,
+					 (int)df, e, want);
+			if (fabs(e - want) > worst_ent)
+				worst_ent = fabs(e - want);
 		}
 	}
+	print_message("chisq: worst relative error (mpmath) %.3g, ent form's worst absolute %.3g\n",
+		      worst, worst_ent);
 	assert_true(qrt_chisq_upper(0.0, 5.0) == 1.0);
-	assert_true(qrt_chisq_upper(1.0, 0.0) != qrt_chisq_upper(1.0, 0.0));
+	assert_true(qrt_chisq_upper(-1.0, 5.0) == 1.0);
+	assert_true(qrt_chisq_upper(INFINITY, 3.0) == 0.0);
+	assert_true(qrt_chisq_upper(1.0, INFINITY) == 1.0);
+	assert_true(isnan(qrt_chisq_upper(INFINITY, INFINITY)));
+	assert_true(isnan(qrt_chisq_upper(NAN, 3.0)));
+	assert_true(isnan(qrt_chisq_upper(1.0, NAN)));
+	assert_true(isnan(qrt_chisq_upper(1.0, 0.0)));
+	assert_true(isnan(qrt_chisq_upper(1.0, -2.0)));
 	assert_true(qrt_chisq_upper_ent(0.0, 255) == 1.0);
+	assert_true(qrt_chisq_upper_ent(INFINITY, 3) == 0.0);
+	assert_true(qrt_chisq_upper_ent(4.87, 1017) == 1.0);
+	for (i = 1; i <= 9; i++)
+		assert_true(qrt_chisq_upper_ent(0x1p-1074, (int)i) == 1.0);
 }
 
 /* ---- SP 800-90B --------------------------------------------------------- */

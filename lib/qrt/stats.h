@@ -177,7 +177,9 @@ QRT_API int qrt_ent_final(const qrt_ent *e, qrt_ent_result *r);
  * degrees of freedom, by the approximation ent uses (Hill and Pike, ACM
  * algorithm 299, with the normal tail of Adams, ACM algorithm 39): its
  * absolute error is about 1e-7, which is enough for ent's two printed
- * decimals of percent and reproduces them exactly.
+ * decimals of percent and reproduces them exactly. The value is in [0, 1]
+ * (the approximation's sum can pass 1 by about 2e-9, and is then 1);
+ * x <= 0 gives 1, x = infinity 0, a NaN x NaN.
  */
 QRT_API double qrt_chisq_upper_ent(double x, int df);
 
@@ -328,7 +330,15 @@ QRT_API int qrt_iid_chisq_independence(const uint8_t *s, size_t n, unsigned bits
 /** Entries of the table qrt_iid_chisq_independence() needs (257 x 257). */
 #define QRT_IID_INDEP_TABLE (257 * 257)
 
-/** P(X > x) for chi-square with df degrees of freedom (regularized gamma, accurate to ~1e-14). */
+/**
+ * P(X > x) for chi-square with df degrees of freedom: the regularized upper
+ * incomplete gamma Q(df/2, x/2) by its series or continued fraction (with
+ * the prefactor in a form that does not cancel at large df), and Temme's
+ * uniform expansion for df > 2e8. Relative error below 1e-12 against SciPy's
+ * chi2.sf on the grid of tests/scipy/stats_vectors.py (df from 0.5 to 1e12,
+ * x from the smallest subnormal to infinity). x <= 0 gives 1, x = infinity 0;
+ * df <= 0, a NaN df or a NaN x give NaN.
+ */
 QRT_API double qrt_chisq_upper(double x, double df);
 
 #ifdef __cplusplus

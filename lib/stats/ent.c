@@ -190,6 +190,8 @@ double qrt_chisq_upper_ent(double x, int df)
 
 	if (x <= 0.0 || df < 1)
 		return 1.0;
+	if (x == INFINITY)
+		return 0.0;
 	a = 0.5 * x;
 	even = (df % 2) == 0;
 	if (df > 1)
@@ -199,6 +201,8 @@ double qrt_chisq_upper_ent(double x, int df)
 		return s;
 	lim = 0.5 * (df - 1.0);
 	z = even ? 1.0 : 0.5;
+	if (a == 0.0) /* x/2 underflowed: the series below is 0 * inf */
+		return s > 1.0 ? 1.0 : s;
 	if (a > 20.0) {
 		/* log form: the terms would overflow */
 		e = even ? 0.0 : 0.5723649429247000870717135; /* log(sqrt(pi)) */
@@ -207,7 +211,7 @@ double qrt_chisq_upper_ent(double x, int df)
 			e = log(z) + e;
 			s += ent_ex(c * z - a - e);
 		}
-		return s;
+		return s > 1.0 ? 1.0 : s;
 	}
 	e = even ? 1.0 : 0.5641895835477562869480795 / sqrt(a); /* 1/sqrt(pi) */
 	c = 0.0;
@@ -215,5 +219,7 @@ double qrt_chisq_upper_ent(double x, int df)
 		e = e * (a / z);
 		c = c + e;
 	}
-	return c * y + s;
+	/* the normal tail's 1e-9 error can carry the sum past 1 */
+	s = c * y + s;
+	return s > 1.0 ? 1.0 : s;
 }

@@ -215,33 +215,110 @@ static double log_gamma(double x)
 	return 0.91893853320467274178 + (x + 0.5) * log(t) - t + log(a);
 }
 
-/* Regularized upper incomplete gamma Q(a, x): the power series of P for
- * x < a + 1, else the Legendre continued fraction (modified Lentz). */
+/* log Gamma(a) for any a > 0: below 0.5 through Gamma(a) = Gamma(a + 1) / a. */
+static double log_gamma_pos(double a)
+{
+	return a < 0.5 ? log_gamma(a + 1.0) - log(a) : log_gamma(a);
+}
+
+/* t - log(1 + t) for t > -1 without the cancellation at small t: with
+ * u = t / (2 + t), log(1 + t) = 2 atanh(u) = 2 (u + u^3/3 + u^5/5 + ...)
+ * and t - 2u = t u, so t - log1p(t) = t u - 2 u^3 (1/3 + u^2/5 + ...). */
+static double t_minus_log1p(double t)
+{
+	double u, u2, term, sum = 0;
+	int k;
+	if (t < -0.5 || t > 0.5)
+		return t - log1p(t);
+	u = t / (2.0 + t); /* |u| <= 1/3 */
+	u2 = u * u;
+	term = 1.0;
+	for (k = 3; k < 80; k += 2) {
+		double add = term / k;
+		sum += add;
+		if (add < 1e-18 * sum)
+			break;
+		term *= u2;
+	}
+	return t * u - 2.0 * u * u2 * sum;
+}
+
+/* log of Gamma*(a) = Gamma(a) / (sqrt(2 pi / a) (a / e)^a), Stirling's
+ * series (Abramowitz and Stegun 6.1.40) for a >= 20, where its first
+ * omitted term is below 1e-17. */
+static double log_gamma_star(double a)
+{
+	double r = 1.0 / a, r2 = r * r;
+	return r * (1.0 / 12 - r2 * (1.0 / 360 - r2 * (1.0 / 1260 - r2 * (1.0 / 1680 -
+		r2 * (1.0 / 1188 - r2 * (691.0 / 360360))))));
+}
+
+/* x^a e^-x / Gamma(a): for a >= 20 as sqrt(a / 2 pi) exp(-a phi) / Gamma*(a)
+ * with phi = t - log(1 + t), t = (x - a) / a, which keeps the digits that
+ * a log x - x - log Gamma(a) (three numbers of size a log a) would cancel. */
+static double gamma_prefix(double a, double x)
+{
+	if (a < 20.0)
+		return exp(a * log(x) - x - log_gamma_pos(a));
+	return sqrt(a / (2.0 * 3.14159265358979323846)) *
+	       exp(-a * t_minus_log1p((x - a) / a) - log_gamma_star(a));
+}
+
+/* Temme's uniform expansion (DLMF 8.12.3-8.12.8) for a > 1e8: Q(a, x) =
+ * erfc(eta sqrt(a/2)) / 2 + exp(-a eta^2 / 2) / sqrt(2 pi a) (c0(eta) +
+ * O(1/a)), eta = sign(x - a) sqrt(2 phi), c0 = 1/(x/a - 1) - 1/eta. The
+ * O(1/a) term is below 2e-3 / a times the 1/sqrt(2 pi a) factor, under 1e-15
+ * here. Near eta = 0, c0 = -1/3 + eta/12 - 2 eta^2/135 + O(eta^3)
+ * (DLMF 8.12.8). */
+static double gamma_q_temme(double a, double x)
+{
+	double t = (x - a) / a, phi = t_minus_log1p(t);
+	double eta = sqrt(2.0 * phi), c0;
+	if (t < 0)
+		eta = -eta;
+	if (fabs(eta) < 1e-3)
+		c0 = -1.0 / 3 + eta * (1.0 / 12 - eta * (2.0 / 135));
+	else
+		c0 = 1.0 / t - 1.0 / eta;
+	return 0.5 * erfc(eta * sqrt(0.5 * a)) +
+	       exp(-a * phi) / sqrt(2.0 * 3.14159265358979323846 * a) * c0;
+}
+
+/* Regularized upper incomplete gamma Q(a, x), a > 0: the power series of P
+ * for x < a + 1, else the Legendre continued fraction (modified Lentz); both
+ * need O(sqrt(a)) terms when x is near a, so the cap grows with it. */
 static double gamma_q(double a, double x)
 {
-	double lpre, sum, del, ap, b, c, d, h;
-	int i;
+	double pre, sum, del, ap, b, c, d, h;
+	long i, cap;
 
 	if (x <= 0.0)
 		return 1.0;
-	lpre = -x + a * log(x) - log_gamma(a); /* a = df/2 >= 0.5 */
+	if (x == INFINITY)
+		return a == INFINITY ? NAN : 0.0;
+	if (a == INFINITY)
+		return 1.0;
+	if (a > 1e8)
+		return gamma_q_temme(a, x);
+	pre = gamma_prefix(a, x);
+	cap = 1000 + 20 * (long)sqrt(a);
 	if (x < a + 1.0) {
 		ap = a;
 		sum = del = 1.0 / a;
-		for (i = 0; i < 10000; i++) {
+		for (i = 0; i < cap; i++) {
 			ap += 1.0;
 			del *= x / ap;
 			sum += del;
 			if (fabs(del) < fabs(sum) * 1e-17)
 				break;
 		}
-		return 1.0 - sum * exp(lpre);
+		return i < cap ? 1.0 - sum * pre : NAN;
 	}
 	b = x + 1.0 - a;
 	c = 1.0 / 1e-300;
 	d = 1.0 / b;
 	h = d;
-	for (i = 1; i < 10000; i++) {
+	for (i = 1; i < cap; i++) {
 		double an = -i * (i - a);
 		b += 2.0;
 		d = an * d + b;
@@ -256,7 +333,7 @@ static double gamma_q(double a, double x)
 		if (fabs(del - 1.0) < 1e-16)
 			break;
 	}
-	return exp(lpre) * h;
+	return i < cap ? pre * h : NAN;
 }
 
 /* see qrt/stats.h */

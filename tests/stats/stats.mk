@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Statistical batteries (lib/stats/*.c, qrt-selftest): comparison with
 # rngtest (rng-tools5) and ent on fixed files, SciPy reference values, bench.
-DEB_PACKAGES += rng-tools5 ent python3-scipy hyperfine
+DEB_PACKAGES += rng-tools5 ent python3-scipy python3-mpmath hyperfine
 
 CHECK_EXTRA += stats-compare stats-selftest stats-scipy
 BENCH_EXTRA += stats-bench
