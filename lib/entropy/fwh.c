@@ -12,6 +12,8 @@ int qrt_fwh_read_bytes(const struct qrt_fwh_hooks *hk, uint8_t *out, size_t n,
 {
 	uint32_t total = 0;
 	size_t i;
+	if (!hk || !hk->read8 || !hk->delay_us || (!out && n))
+		return QRT_EINVAL;
 	for (i = 0; i < n; i++) {
 		unsigned k;
 		int ready = 0;

@@ -146,6 +146,8 @@ int qrt_health_feed(qrt_health *h, const uint64_t *samples, size_t n,
 		    size_t *consumed)
 {
 	size_t i;
+	if (!h || (!samples && n))
+		return QRT_EINVAL;
 	for (i = 0; i < n; i++) {
 		uint64_t x = samples[i];
 		int alarm = QRT_HEALTH_OK;

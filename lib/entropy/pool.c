@@ -91,7 +91,7 @@ int qrt_pool_seed_mwc(qrt_pool *p, qrt_mwc *g)
 	uint8_t b[8];
 	uint64_t v = 0;
 	int i, rc;
-	if (!g)
+	if (!p || !g)
 		return QRT_EINVAL;
 	rc = qrt_pool_read(p, b, sizeof b);
 	if (rc)

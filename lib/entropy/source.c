@@ -212,7 +212,7 @@ int qrt_source_read_raw(qrt_source *s, uint64_t *samples, size_t n)
 {
 	size_t done = 0;
 	int rc;
-	if (!samples && n)
+	if (!s || (!samples && n))
 		return QRT_EINVAL;
 	rc = ensure_ready(s);
 	while (rc == 0 && done < n) {
@@ -278,7 +278,7 @@ int qrt_source_read(qrt_source *s, uint8_t *out, size_t len)
 	uint8_t digest[QRT_SHA256_SIZE];
 	size_t done = 0;
 	int rc;
-	if (!out && len)
+	if (!s || (!out && len))
 		return QRT_EINVAL;
 	rc = ensure_ready(s);
 	while (rc == 0 && done < len) {

@@ -50,6 +50,29 @@ enum qrt_error {
 	QRT_ERROR_LAST = -14
 };
 
+/*
+ * Pointer arguments, one rule for the whole API:
+ *
+ *  - A function that returns a status (0 or a QRT_E... code) checks every
+ *    pointer argument and returns QRT_EINVAL for a NULL one, writing
+ *    nothing. The exceptions are documented where they apply, and are of
+ *    three kinds only: an optional output (NULL means "not wanted"), a
+ *    scratch buffer (NULL means "no scratch": QRT_ENOSPC when some is
+ *    needed), and a buffer passed with its length, where (NULL, 0) is an
+ *    empty buffer.
+ *  - A function that returns a value rather than a status (qrt_mwc_next,
+ *    qrt_mwc_u32, qrt_mwc_double, qrt_orient2d, qrt_fips_block,
+ *    qrt_fips_update, ...) or returns nothing (qrt_mwc_seed64, qrt_mwc_jump,
+ *    qrt_sha256_update, ...) has no way to report: its pointers must not be
+ *    NULL, except that (NULL, 0) is an empty buffer there too.
+ *
+ * Scratch memory passed as void * may have any alignment: the size queries
+ * include the slack the function needs to align it (unless a header says
+ * otherwise and checks it).
+ *
+ * tests/test_contracts.c holds every status-returning function to this.
+ */
+
 /**
  * A short English message for an error code; never NULL. Unknown codes give
  * "unknown error".

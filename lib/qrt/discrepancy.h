@@ -143,7 +143,8 @@ QRT_API int qrt_discrepancy_edge_brute(const double *pts, size_t n, double *out)
  * The sign of the orientation of (a, b, c) (each two doubles): +1 when c is
  * left of the directed line a->b, -1 right, 0 exactly collinear. Exact for
  * every finite coordinate in [-1, 1] (a floating filter, then integer
- * arithmetic on the mantissas), also on x87 extended precision.
+ * arithmetic on the mantissas), also on x87 extended precision. Returns a
+ * sign, not a status: a, b and c must not be NULL (qrt/common.h).
  */
 QRT_API int qrt_orient2d(const double *a, const double *b, const double *c);
 

@@ -13,7 +13,8 @@
  *    every platform and FPU (coordinates are made with integer arithmetic;
  *    randomness comes from qrt_mwc seeded with qrt_mwc_seed64(seed));
  *  - functions that need working memory take a caller scratch buffer and
- *    have a *_scratch_size() query; nothing allocates.
+ *    have a *_scratch_size() query; nothing allocates. Scratch may have
+ *    any alignment (the sizes include the slack to align it).
  * Errors: QRT_EINVAL for n = 0, a NULL buffer or a parameter outside its
  * documented range; QRT_ENOSPC for too little scratch or output room.
  */

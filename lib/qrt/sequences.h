@@ -71,7 +71,8 @@ QRT_API double qrt_sobol(uint64_t i, unsigned d, int scramble, uint64_t seed);
 #define QRT_PMJ02_MAX_POINTS (UINT32_C(1) << 16)
 
 /**
- * Bytes of scratch qrt_pmj02() needs for n points (0 for n out of range).
+ * Bytes of scratch qrt_pmj02() needs for n points (0 for n out of range);
+ * any alignment (the size includes the slack to align it).
  */
 QRT_API size_t qrt_pmj02_scratch_size(size_t n);
 

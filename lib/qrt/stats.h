@@ -115,14 +115,16 @@ QRT_API void qrt_fips_init(qrt_fips *f, unsigned flags);
 
 /**
  * Feeds n bytes; tests every block completed. Returns the OR of the failure
- * masks of the blocks completed by this call (0 when none failed).
+ * masks of the blocks completed by this call (0 when none failed). f must
+ * not be NULL; (NULL, 0) is an empty buffer (qrt/common.h).
  */
 QRT_API unsigned qrt_fips_update(qrt_fips *f, const void *data, size_t n);
 
 /**
  * Tests one block directly (continuous test against the previous word seen
  * by f) and counts it in f. Returns its failure mask. The block must not be
- * split: use this or qrt_fips_update() on one stream, not both.
+ * split: use this or qrt_fips_update() on one stream, not both. f and block
+ * must not be NULL (a value, not a status, is returned: qrt/common.h).
  */
 QRT_API unsigned qrt_fips_block(qrt_fips *f, const uint8_t *block);
 
@@ -225,11 +227,12 @@ QRT_API size_t qrt_sp90b_scratch_size(int est, size_t n, unsigned bits);
 
 /**
  * Runs one estimator; *h gets the min-entropy per sample, in
- * [0, bits]. scratch must be aligned for uint64_t and at least
+ * [0, bits]. scratch must be aligned to 8 bytes (QRT_EINVAL otherwise) and
+ * at least
  * qrt_sp90b_scratch_size() bytes (it may be NULL when that is 0; MultiMMC
  * and LZ78Y accept less, see there).
  * Errors: QRT_EINVAL (bad est/bits, a sample >= 2^bits, a wide sample given
- * to a binary-only estimator), QRT_ENOSPC (scratch too small; checked
+ * to a binary-only estimator, misaligned scratch), QRT_ENOSPC (scratch too small; checked
  * first), QRT_ERANGE (the estimator is not defined on so few samples: fewer
  * than 2 samples; collision: fewer than 2 collisions; compression: fewer
  * than 6012 bits (1002 blocks of 6); t-tuple and LRS: no value occurs 35

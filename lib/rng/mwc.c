@@ -18,6 +18,8 @@ static void set_z(qrt_mwc *g, uint64_t z)
 
 int qrt_mwc_seed(qrt_mwc *g, uint32_t x, uint32_t c)
 {
+	if (!g)
+		return QRT_EINVAL;
 	if (c >= QRT_MWC_A)
 		return QRT_ERANGE;
 	if ((x == 0 && c == 0) || (x == UINT32_MAX && c == QRT_MWC_A - 1))
@@ -55,7 +57,7 @@ float qrt_mwc_float(qrt_mwc *g)
 
 int qrt_mwc_bounded(qrt_mwc *g, uint32_t n, uint32_t *out)
 {
-	if (n == 0)
+	if (!g || !out || n == 0)
 		return QRT_EINVAL;
 	*out = qrti_bounded(next_cb, g, n);
 	return 0;
@@ -80,6 +82,8 @@ void qrt_mwc_jump(qrt_mwc *g, uint64_t k)
 
 int qrt_mwc_stream(qrt_mwc *g, const qrt_mwc *base, uint32_t i)
 {
+	if (!g || !base)
+		return QRT_EINVAL;
 	if (i >= QRT_MWC_STREAMS)
 		return QRT_ERANGE;
 	*g = *base;

@@ -233,7 +233,10 @@ int qrt_mwc_lanes_init(qrt_mwc_lanes *L, const qrt_mwc *seed, int kernel)
 {
 	/* a^(2^56) mod p: one lane's head start over the previous lane */
 	uint64_t step, z;
-	int l, rc = pick_kernel(&kernel);
+	int l, rc;
+	if (!L || !seed)
+		return QRT_EINVAL;
+	rc = pick_kernel(&kernel);
 	if (rc)
 		return rc;
 	step = qrt_mwc_powmod(QRT_MWC_A, UINT64_C(1) << QRT_MWC_LANE_LOG2_SPACING);
@@ -248,8 +251,12 @@ int qrt_mwc_lanes_init(qrt_mwc_lanes *L, const qrt_mwc *seed, int kernel)
 
 int qrt_mwcx_lanes_init(qrt_mwcx_lanes *L, const qrt_mwcx *seed, int kernel)
 {
-	qrt_mwcx g = *seed;
-	int l, rc = pick_kernel(&kernel);
+	qrt_mwcx g;
+	int l, rc;
+	if (!L || !seed)
+		return QRT_EINVAL;
+	g = *seed;
+	rc = pick_kernel(&kernel);
 	if (rc)
 		return rc;
 	for (l = 0; l < QRT_MWC_LANES; l++) {
@@ -332,7 +339,7 @@ void qrt_mwcx_lanes_fill(qrt_mwcx_lanes *L, uint32_t *out, size_t n)
 
 int qrt_mwc_lanes_get(const qrt_mwc_lanes *L, unsigned l, qrt_mwc *g)
 {
-	if (l >= QRT_MWC_LANES)
+	if (!L || !g || l >= QRT_MWC_LANES)
 		return QRT_EINVAL;
 	g->x = (uint32_t)(L->z[l] & MASK32);
 	g->c = (uint32_t)(L->z[l] >> 32);
@@ -341,7 +348,7 @@ int qrt_mwc_lanes_get(const qrt_mwc_lanes *L, unsigned l, qrt_mwc *g)
 
 int qrt_mwcx_lanes_get(const qrt_mwcx_lanes *L, unsigned l, qrt_mwcx *g)
 {
-	if (l >= QRT_MWC_LANES)
+	if (!L || !g || l >= QRT_MWC_LANES)
 		return QRT_EINVAL;
 	g->x = (uint32_t)(L->z[l] & MASK32);
 	g->c = (uint32_t)(L->z[l] >> 32);

@@ -18,6 +18,8 @@ static void set_z(qrt_mwcx *g, uint64_t z)
 
 int qrt_mwcx_seed(qrt_mwcx *g, uint32_t x, uint32_t c)
 {
+	if (!g)
+		return QRT_EINVAL;
 	if (c >= QRT_MWCX_A)
 		return QRT_ERANGE;
 	if ((x == 0 && c == 0) || (x == UINT32_MAX && c == QRT_MWCX_A - 1))
@@ -55,7 +57,7 @@ float qrt_mwcx_float(qrt_mwcx *g)
 
 int qrt_mwcx_bounded(qrt_mwcx *g, uint32_t n, uint32_t *out)
 {
-	if (n == 0)
+	if (!g || !out || n == 0)
 		return QRT_EINVAL;
 	*out = qrti_bounded(next_cb, g, n);
 	return 0;
@@ -74,6 +76,8 @@ void qrt_mwcx_jump(qrt_mwcx *g, uint64_t k)
 
 int qrt_mwcx_stream(qrt_mwcx *g, const qrt_mwcx *base, uint32_t i)
 {
+	if (!g || !base)
+		return QRT_EINVAL;
 	if (i >= QRT_MWCX_STREAMS)
 		return QRT_ERANGE;
 	*g = *base;

@@ -2,6 +2,7 @@
 /* Sampling patterns: see qrt/patterns.h. */
 #include "qrt/patterns.h"
 #include "qrt/mwc.h"
+#include "qrti_align.h"
 #include "qrti_sampling.h"
 #include "poisson_tables.h"
 
@@ -222,7 +223,7 @@ int qrt_poisson_scratch_size(const qrt_poisson_params *p, size_t cap, size_t *by
 		return rc;
 	if (cap > (UINT32_C(1) << 30))
 		return QRT_ERANGE;
-	need = (uint64_t)P.G * P.G * 8;
+	need = (uint64_t)P.G * P.G * 8 + QRTI_ALIGN_SLACK;
 	if (p->method == QRT_POISSON_GRID)
 		need += (uint64_t)cap * 4;
 	if (need > (uint64_t)(size_t)-1 || need >> 40)
@@ -417,7 +418,7 @@ int qrt_poisson(const qrt_poisson_params *p, double *xy, size_t cap, size_t n_in
 	if (!scratch || scratch_bytes < need)
 		return QRT_ENOSPC;
 	pgrid_setup(&P, p->radius, p->toroidal != 0);
-	P.cell = (uint64_t *)scratch;
+	P.cell = (uint64_t *)qrti_align8(scratch);
 	for (i = 0; i < (size_t)P.G * P.G; i++)
 		P.cell[i] = EMPTY;
 	if (p->method == QRT_POISSON_GRID)
@@ -522,7 +523,7 @@ size_t qrt_bestcandidate_scratch_size(size_t n)
 	if (n == 0 || n > (UINT32_C(1) << 26))
 		return 0;
 	G = bc_grid(n);
-	return (size_t)((G * G + n) * 4);
+	return (size_t)((G * G + n) * 4 + QRTI_ALIGN_SLACK);
 }
 
 /* Squared distance from (X, Y) to the nearest point in the grid, searching
@@ -582,7 +583,7 @@ int qrt_bestcandidate(double *xy, size_t n, uint32_t k, int toroidal, uint64_t s
 		k = 10;
 	G = bc_grid(n);
 	CW = (uint32_t)((UNIT + G - 1) / G);
-	head = (uint32_t *)scratch;
+	head = (uint32_t *)qrti_align8(scratch);
 	next = head + (size_t)G * G;
 	for (i = 0; i < (size_t)G * G; i++)
 		head[i] = 0;

@@ -2,6 +2,7 @@
 /* Progressive multi-jittered (0,2) sequences: see qrt/sequences.h. */
 #include "qrt/sequences.h"
 #include "qrt/mwc.h"
+#include "qrti_align.h"
 #include "qrti_sampling.h"
 
 /*
@@ -45,7 +46,7 @@ size_t qrt_pmj02_scratch_size(size_t n)
 	if (n == 0 || n > QRT_PMJ02_MAX_POINTS)
 		return 0;
 	M = log2_ceil(n);
-	return 2 * ((size_t)1 << M) * 4 + (M + 1) * occ_words(M) * 4;
+	return 2 * ((size_t)1 << M) * 4 + (M + 1) * occ_words(M) * 4 + QRTI_ALIGN_SLACK;
 }
 
 static inline size_t cell_bit(unsigned M, unsigned a, uint32_t X, uint32_t Y)
@@ -132,7 +133,7 @@ int qrt_pmj02(double *xy, size_t n, uint64_t seed, void *scratch, size_t scratch
 		return QRT_ENOSPC;
 	Mmax = log2_ceil(n);
 	total = (size_t)1 << Mmax;
-	P.X = (uint32_t *)scratch;
+	P.X = (uint32_t *)qrti_align8(scratch);
 	P.Y = P.X + total;
 	P.occ = P.Y + total;
 	qrt_mwc_seed64(&P.g, seed);

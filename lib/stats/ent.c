@@ -99,6 +99,8 @@ int qrt_ent_final(const qrt_ent *e, qrt_ent_result *r)
 	double t1, t2, t3, den, num;
 	int i;
 
+	if (!e || !r)
+		return QRT_EINVAL;
 	if (e->total == 0)
 		return QRT_ESTATE;
 	/* Same operations in the same order as ent, so the doubles agree. */

@@ -258,6 +258,8 @@ unsigned qrt_fips_update(qrt_fips *f, const void *data, size_t n)
 	const uint8_t *p = data;
 	unsigned fail = 0;
 
+	if (n == 0) /* (NULL, 0) is an empty buffer */
+		return 0;
 	f->bytes += n;
 	if ((f->flags & QRT_FIPS_RNGTEST) && f->boot_fill < 4) {
 		while (n > 0 && f->boot_fill < 4) {

@@ -378,6 +378,9 @@ int qrt_iid_chisq_fit(const uint8_t *s, size_t n, unsigned bits, double *stat,
 	double acc = 0.0;
 	int rc = check_samples(s, n, bits);
 
+	if (!rc && (!stat || !df || !p))
+		rc = QRT_EINVAL;
+
 	if (rc)
 		return rc;
 	if (part < 1)
@@ -435,6 +438,9 @@ int qrt_iid_chisq_independence(const uint8_t *s, size_t n, unsigned bits,
 	int idx[256], cat[256], m = 0, K, v, a, b;
 	size_t i;
 	int rc = check_samples(s, n, bits);
+
+	if (!rc && (!table || !stat || !df || !p))
+		rc = QRT_EINVAL;
 
 	if (rc)
 		return rc;

@@ -31,7 +31,7 @@ int qrt_sp90b_expand_bits(const uint8_t *s, size_t n, unsigned bits, uint8_t *ou
 {
 	size_t i;
 	unsigned b;
-	if (bits < 1 || bits > 8)
+	if (bits < 1 || bits > 8 || (n > 0 && (!s || !out)))
 		return QRT_EINVAL;
 	for (i = 0; i < n; i++)
 		for (b = 0; b < bits; b++)
@@ -872,6 +872,8 @@ int qrt_sp90b_estimate(int est, const uint8_t *s, size_t n, unsigned bits,
 		need = scratch_size < need ? scratch_size : need; /* may suffice */
 	if (need > 0 && (!scratch || scratch_size < need))
 		return QRT_ENOSPC;
+	if (need > 0 && ((uintptr_t)scratch & 7u)) /* stated in qrt/stats.h */
+		return QRT_EINVAL;
 	switch (est) {
 	case QRT_SP90B_MCV: rc = est_mcv(s, n, h); break;
 	case QRT_SP90B_COLLISION: rc = est_collision(s, n, h); break;
