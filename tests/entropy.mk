@@ -13,7 +13,7 @@ $(B)/scipy/health_table$(EXE): $(B)/tobj/tests/scipy/health_table.o $(B)/libqrt.
 
 .PHONY: entropy-cutoffs
 entropy-cutoffs: $(B)/scipy/health_table$(EXE)
-	$(TEST_WRAPPER) ./$(B)/scipy/health_table$(EXE) | $(SYS_PYTHON) tests/scipy/health_cutoffs.py
+	$(TEST_WRAPPER) ./$(B)/scipy/health_table$(EXE) | $(SYS_PYTHON) tests/scipy/health_cutoffs.py --check-header
 
 # umockdev: the real libusb and hidapi against devices described in
 # tests/umockdev/ (no hardware needed). One umockdev-run per scenario.
