@@ -38,6 +38,14 @@ endif
 TOOL_CFLAGS := $(QRT_CFLAGS) -D_POSIX_C_SOURCE=200809L
 
 MACHINE := $(shell $(CC) $(ARCH) -dumpmachine 2>/dev/null)
+# No compiler, no target: say so rather than guess (an empty MACHINE would
+# quietly build a non-x86 backend set). `make deps` alone needs none, and
+# `make deps X` re-reads this file after installing one (see "deps first").
+ifeq ($(MACHINE),)
+ifeq ($(filter deps clean help,$(MAKECMDGOALS)),)
+$(error '$(CC) -dumpmachine' printed nothing: is a C compiler installed? 'make deps' installs one)
+endif
+endif
 ifneq (,$(findstring mingw,$(MACHINE)))
 OS_KIND := windows
 EXE := .exe
@@ -233,6 +241,24 @@ uninstall:
 # anything is. Uses sudo when not root.
 deps:
 	@sh tests/deps.sh $(sort $(DEB_PACKAGES))
+
+# deps first: this file reads installed state while it is parsed ($(CC)
+# -dumpmachine above, pkg-config in platform/platform.mk, the -m32 probe in
+# tests/m32/m32.mk), before any recipe runs. So `make deps demo` on a bare
+# machine installs the packages as the remaking of an included makefile;
+# GNU make then re-reads every makefile (MAKE_RESTARTS is set, and not passed
+# to sub-makes) and builds the other goals with what is installed now. The
+# deps goal itself then runs again and finds nothing missing.
+ifneq ($(filter deps,$(MAKECMDGOALS)),)
+ifneq ($(filter-out deps,$(MAKECMDGOALS)),)
+ifeq ($(MAKE_RESTARTS),)
+include $(B)/.deps-installed.mk
+$(B)/.deps-installed.mk: FORCE
+	@sh tests/deps.sh $(sort $(DEB_PACKAGES))
+	@mkdir -p $(@D) && echo '# make deps ran; make re-reads its makefiles after this' > $@
+endif
+endif
+endif
 
 clean:
 	rm -rf build
