@@ -87,8 +87,10 @@ include $(FRAGMENTS)
 LIB_OBJS := $(patsubst %.c,$(B)/obj/%.o,$(LIB_SRCS) $(PLATFORM_SRCS))
 PIC_OBJS := $(patsubst %.c,$(B)/pic/%.o,$(LIB_SRCS) $(PLATFORM_SRCS))
 
-# Every directory examples/NAME/ is one program, built from its .c files.
-TOOLS := $(notdir $(patsubst %/,%,$(sort $(dir $(wildcard examples/*/*.c)))))
+# Every directory examples/NAME/ is one program, built from its .c files,
+# plus examples/common/*.c, which every program links (common/tool.h).
+TOOLS := $(filter-out common,$(notdir $(patsubst %/,%,$(sort $(dir $(wildcard examples/*/*.c))))))
+TOOL_COMMON_OBJS := $(patsubst %.c,$(B)/tobj/%.o,$(wildcard examples/common/*.c))
 TOOL_BINS := $(addprefix $(B)/,$(addsuffix $(EXE),$(TOOLS)))
 # Installed tools (the others are experiments run from the tree).
 INSTALL_TOOLS := qrt $(filter qrt-selftest,$(TOOLS))
@@ -136,7 +138,7 @@ $(B)/libqrt.so: $(PIC_OBJS)
 
 # Tools: examples/NAME/*.c -> $(B)/NAME
 define tool_rule
-$(B)/$(1)$(EXE): $(patsubst %.c,$(B)/tobj/%.o,$(wildcard examples/$(1)/*.c)) $(B)/libqrt.a
+$(B)/$(1)$(EXE): $(patsubst %.c,$(B)/tobj/%.o,$(wildcard examples/$(1)/*.c)) $(TOOL_COMMON_OBJS) $(B)/libqrt.a
 	$$(CC) $$(QRT_LDFLAGS) $$(LDFLAGS) -o $$@ $$(filter %.o,$$^) $(B)/libqrt.a $$(PLATFORM_LIBS) $$(TOOL_LIBS) -lm
 endef
 $(foreach t,$(TOOLS),$(eval $(call tool_rule,$(t))))

@@ -22,20 +22,14 @@ int selftest_file(const struct selftest_opts *o)
 	static uint8_t buf[1 << 16];
 	struct assess_opts ao;
 	struct row r;
-	uint8_t *head;
-	size_t nhead = 0, n;
+	uint8_t *head = NULL;
+	size_t nhead = 0, cap = 0, n;
 	double t0, t1;
 	FILE *f;
 
 	f = fopen(o->file, "rb");
 	if (!f) {
 		fprintf(stderr, "qrt-selftest: %s: %s\n", o->file, strerror(errno));
-		return 1;
-	}
-	head = malloc(o->samples);
-	if (!head) {
-		fprintf(stderr, "qrt-selftest: out of memory\n");
-		fclose(f);
 		return 1;
 	}
 	memset(&ao, 0, sizeof ao);
@@ -49,7 +43,25 @@ int selftest_file(const struct selftest_opts *o)
 	while ((n = fread(buf, 1, sizeof buf, f)) > 0) {
 		size_t take = o->samples - nhead < n ? o->samples - nhead : n;
 		assess_bytes_update(&a, buf, n);
-		if (!a.skip_ent && !a.skip_fips) {
+		if (!a.skip_ent && !a.skip_fips && take) {
+			/* the estimators' samples grow with what the file holds, up
+			 * to --samples: a huge --samples allocates nothing extra */
+			if (nhead + take > cap) {
+				size_t nc = cap ? cap : sizeof buf;
+				uint8_t *nh;
+				while (nc < nhead + take)
+					nc = nc > o->samples / 2 ? o->samples : 2 * nc;
+				if (nc > o->samples)
+					nc = o->samples;
+				if (!(nh = realloc(head, nc))) {
+					fprintf(stderr, "qrt-selftest: out of memory\n");
+					fclose(f);
+					free(head);
+					return 1;
+				}
+				head = nh;
+				cap = nc;
+			}
 			memcpy(head + nhead, buf, take);
 			nhead += take;
 		}
@@ -103,7 +115,14 @@ int selftest_file(const struct selftest_opts *o)
 	 * ent's chi-square is not in a 0.01% tail */
 	r.verdict = a.fips_ok && a.ent.chisq_p >= 0.0001 && a.ent.chisq_p <= 0.9999
 			    ? "PASS" : "FAIL";
-	if (!a.fips_ok)
+	if (a.fips.blocks == 0) {
+		/* rngtest keeps the first 4 bytes for its continuous test, then
+		 * cuts 2500-byte blocks: a shorter file is no evidence either way */
+		r.verdict = "SHORT";
+		snprintf(r.reason, sizeof r.reason,
+			 "too short to assess: %llu bytes hold no FIPS 140-2 block (needs %u)",
+			 (unsigned long long)a.ent.samples, 4u + QRT_FIPS_BLOCK_BYTES);
+	} else if (!a.fips_ok)
 		snprintf(r.reason, sizeof r.reason, "FIPS 140-2: %llu of %llu blocks failed",
 			 (unsigned long long)a.fips.failures,
 			 (unsigned long long)a.fips.blocks);

@@ -13,6 +13,7 @@
 
 #include "qrt/qrt.h"
 #include "assess.h"
+#include "common/tool.h"
 #include "selftest.h"
 
 static void usage(FILE *f)
@@ -35,7 +36,8 @@ static void usage(FILE *f)
 		"  --iid          also run the SP 800-90B section 5 IID tests (informational)\n"
 		"  --quiet        no table; the exit status says it all\n"
 		"  --list         list the sources this build has and exit\n"
-		"exit status: 0 all tested sources passed, 1 some failed, 2 usage error\n",
+		"exit status: 0 all tested sources passed, 1 some failed, 2 usage error,\n"
+		"             3 too little data to assess (--file shorter than one FIPS block)\n",
 		SELFTEST_DEFAULT_SAMPLES, SELFTEST_DEFAULT_SECONDS);
 }
 
@@ -48,13 +50,8 @@ static int usage_error(const char *msg, const char *arg)
 
 static int parse_size(const char *s, size_t *out)
 {
-	char *end;
-	unsigned long long v;
-	if (!s || !*s || *s == '-')
-		return -1;
-	errno = 0;
-	v = strtoull(s, &end, 10);
-	if (errno || *end || v == 0 || v > (unsigned long long)SIZE_MAX / 16)
+	uint64_t v;
+	if (tool_parse_u64(s, TOOL_DEC, &v) || v == 0 || v > (uint64_t)SIZE_MAX / 16)
 		return -1;
 	*out = (size_t)v;
 	return 0;
@@ -62,13 +59,8 @@ static int parse_size(const char *s, size_t *out)
 
 static int parse_seconds(const char *s, double *out)
 {
-	char *end;
 	double v;
-	if (!s || !*s)
-		return -1;
-	errno = 0;
-	v = strtod(s, &end);
-	if (errno || *end || !(v > 0.0) || v > 86400.0)
+	if (tool_parse_double(s, &v) || !(v > 0.0) || v > 86400.0)
 		return -1;
 	*out = v;
 	return 0;
@@ -98,6 +90,7 @@ int main(int argc, char **argv)
 	struct selftest_opts o;
 	int i;
 
+	tool_begin("qrt-selftest");
 	memset(&o, 0, sizeof o);
 	o.samples = SELFTEST_DEFAULT_SAMPLES;
 	o.seconds = SELFTEST_DEFAULT_SECONDS;

@@ -193,6 +193,10 @@ int report(const struct selftest_opts *o, struct row *rows, int n)
 	for (i = 0; i < n; i++)
 		if (!strcmp(rows[i].verdict, "FAIL"))
 			fail = 1;
+	/* too little data to assess: its own status, below a failure */
+	for (i = 0; i < n && !fail; i++)
+		if (!strcmp(rows[i].verdict, "SHORT"))
+			fail = SELFTEST_EXIT_SHORT;
 	if (o->json) {
 		printf("{\"tool\": \"qrt-selftest\", \"version\": \"%s\", \"mode\": \"%s\",\n  \"sources\": [\n",
 		       qrt_version(), o->file ? "file" : "sources");

@@ -9,6 +9,8 @@
 #include "assess.h"
 
 #define SELFTEST_MAX_SOURCES 32
+/* Exit status when there was too little data to assess (verdict SHORT). */
+#define SELFTEST_EXIT_SHORT 3
 #define SELFTEST_DEFAULT_SAMPLES 100000u
 #define SELFTEST_DEFAULT_SECONDS 10.0
 /* MultiMMC and LZ78Y tables are capped at this (they report QRT_ENOSPC if
@@ -39,7 +41,7 @@ struct row {
 	unsigned long long samples;
 	double seconds;
 	double bytes_per_second;
-	const char *verdict;  /* "PASS", "FAIL", "ABSENT" */
+	const char *verdict;  /* "PASS", "FAIL", "ABSENT", "SHORT" (too little data) */
 	struct assessment *a; /* NULL when nothing was collected */
 };
 

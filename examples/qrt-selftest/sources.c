@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* qrt-selftest without --file: every entropy source of this build. */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -7,6 +8,7 @@
 
 #include "qrt/platform.h"
 #include "qrt/source.h"
+#include "common/tool.h"
 #include "selftest.h"
 
 #define MIN_SAMPLES 1000 /* fewer cannot be assessed */
@@ -42,15 +44,15 @@ static void pack(struct packer *p, uint64_t v, unsigned bits)
 	}
 }
 
-static int dump_samples(const char *path, const uint8_t *s, size_t n)
+/* A failure is one line on stderr and exit status 1 (common/tool.h). */
+static void dump_samples(const char *path, const uint8_t *s, size_t n)
 {
 	FILE *f = fopen(path, "wb");
-	int bad;
-	if (!f)
-		return -1;
-	bad = fwrite(s, 1, n, f) != n;
-	bad |= fclose(f) != 0;
-	return bad ? -1 : 0;
+	if (!f) {
+		tool_write_error(path, errno);
+		return;
+	}
+	tool_fclose(f, path, fwrite(s, 1, n, f) != n ? errno : 0);
 }
 
 static void test_source(const struct selftest_opts *o, const qrt_source_backend *b,
@@ -178,8 +180,7 @@ static void test_source(const struct selftest_opts *o, const qrt_source_backend 
 				snprintf(path, sizeof path, "%s", o->dump);
 			else
 				snprintf(path, sizeof path, "%s.%s", o->dump, b->name);
-			if (dump_samples(path, samples, ns))
-				fprintf(stderr, "qrt-selftest: cannot write %s\n", path);
+			dump_samples(path, samples, ns);
 		}
 		if (ns > 0 && (assess_estimators(r->a, samples, ns, eb, &ao) ||
 			       (o->iid && assess_iid(r->a, samples, ns, eb, SELFTEST_IID_SAMPLES)))) {

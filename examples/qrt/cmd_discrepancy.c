@@ -11,12 +11,42 @@
 #include "points_in.h"
 
 static const char usage[] =
-	"usage: qrt discrepancy MEASURE [--algorithm fast|brute] [--squared] [FILE]\n"
+	"usage: qrt discrepancy MEASURE [--algorithm fast|brute] [--squared] [--force] [FILE]\n"
 	"MEASURE: star, edge, l2star, centered, wraparound, mixture.\n"
 	"Reads one point per line (whitespace-separated coordinates in [0,1];\n"
 	"blank lines and lines starting with # are skipped) from FILE or stdin\n"
 	"and prints the discrepancy with %.17g. --squared prints the square of an\n"
-	"L2 discrepancy (what SciPy returns for CD, WD and MD).\n";
+	"L2 discrepancy (what SciPy returns for CD, WD and MD).\n"
+	"The brute-force algorithms (star in d > 2, or --algorithm brute) refuse a\n"
+	"point set whose estimated cost is above 1e10 steps (see qrt(1)); --force\n"
+	"runs them anyway.\n";
+
+/* The brute-force guard. A step is one point-coordinate comparison of the
+ * star brute force ((n+1)^d corners x n points x d coordinates, an upper
+ * bound: the comparison loop stops at the first coordinate outside) or one
+ * (pair, point) test of the edge brute force (n^3). Measured with gcc -O2 on
+ * the 2-core x86-64 CI machine: star about 2.4 ns a step (200 points in 3-D,
+ * 4.9e9 steps, 11.9 s), edge about 6.5 ns (400 points, 6.4e7 steps, 0.42 s);
+ * so the limit is roughly half a minute of star and a minute of edge work. */
+#define BRUTE_MAX_STEPS 1e10
+
+static double brute_steps(int edge, size_t n, unsigned d)
+{
+	double dn = (double)n;
+	return edge ? dn * dn * dn : pow(dn + 1.0, (double)d) * dn * (double)d;
+}
+
+/* 0 to go ahead, else CLI_USAGE after saying why and what would force it. */
+static int brute_guard(int edge, size_t n, unsigned d, int force)
+{
+	double steps = brute_steps(edge, n, d);
+	if (force || steps <= BRUTE_MAX_STEPS)
+		return 0;
+	return cli_usage_error("%s: the brute force on %zu points in %u-D takes about %.2g steps "
+			       "(%s), above the limit of %.0g; --force runs it anyway",
+			       edge ? "edge" : "star", n, d, steps,
+			       edge ? "n^3" : "(n+1)^d n d", BRUTE_MAX_STEPS);
+}
 
 enum measure { M_STAR, M_EDGE, M_L2STAR, M_CENTERED, M_WRAP, M_MIXTURE };
 
@@ -31,7 +61,7 @@ static const struct {
 int cmd_discrepancy(int argc, char **argv)
 {
 	const char *file = NULL, *alg = NULL, *mname = NULL;
-	int squared = 0, i, rc = 0, brute;
+	int squared = 0, force = 0, i, rc = 0, brute;
 	size_t k;
 	enum measure m = M_STAR;
 	struct points pts;
@@ -47,6 +77,8 @@ int cmd_discrepancy(int argc, char **argv)
 				return cli_usage_error("--algorithm wants fast or brute, got '%s'", alg);
 		} else if (!strcmp(argv[i], "--squared")) {
 			squared = 1;
+		} else if (!strcmp(argv[i], "--force")) {
+			force = 1;
 		} else if (argv[i][0] == '-' && argv[i][1] != '\0') {
 			return cli_usage_error("discrepancy: unknown option '%s'", argv[i]);
 		} else if (!mname) {
@@ -81,6 +113,10 @@ int cmd_discrepancy(int argc, char **argv)
 					       "use --algorithm brute", pts.d);
 		}
 		if (brute || pts.d > 2) {
+			if ((rc = brute_guard(0, pts.n, pts.d, force)) != 0) {
+				points_free(&pts);
+				return rc;
+			}
 			rc = qrt_discrepancy_star_brute(pts.v, pts.n, pts.d, &v);
 		} else {
 			size_t ss = pts.d == 1 ? qrt_discrepancy_star1d_scratch_size(pts.n)
@@ -102,6 +138,10 @@ int cmd_discrepancy(int argc, char **argv)
 			return cli_usage_error("edge: points must have 2 coordinates, not %u", pts.d);
 		}
 		if (brute) {
+			if ((rc = brute_guard(1, pts.n, 2, force)) != 0) {
+				points_free(&pts);
+				return rc;
+			}
 			rc = qrt_discrepancy_edge_brute(pts.v, pts.n, &v);
 		} else {
 			size_t ss = qrt_discrepancy_edge_scratch_size(pts.n);
@@ -131,6 +171,7 @@ int cmd_discrepancy(int argc, char **argv)
 		return rc == QRT_EINVAL || rc == QRT_ENUMERIC || rc == QRT_ERANGE ? CLI_USAGE
 										     : CLI_FAIL;
 	}
-	printf("%.17g\n", v);
+	if (printf("%.17g\n", v) < 0)
+		return tool_stdout_failed();
 	return CLI_OK;
 }

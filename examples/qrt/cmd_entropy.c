@@ -146,8 +146,11 @@ static int emit(int (*fill)(void *, unsigned char *, size_t), void *arg,
 			status = CLI_FAIL;
 			break;
 		}
-		if (cli_write_all(buf, n))
-			break; /* reader closed the pipe */
+		if ((rc = cli_write_all(buf, n)) != 0) { /* reader closed the pipe: done */
+			if (rc != TOOL_CLOSED)
+				status = CLI_FAIL;
+			break;
+		}
 		bytes -= n;
 	}
 	qrt_wipe(buf, block);

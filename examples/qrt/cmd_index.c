@@ -53,7 +53,7 @@ int cmd_index(int argc, char **argv)
 		if (qrt_map_cell(map, bits, c, &j, &k))
 			return CLI_FAIL;
 		if (printf("%llu %u %u\n", (unsigned long long)c, (unsigned)j, (unsigned)k) < 0)
-			return CLI_FAIL;
+			return tool_stdout_failed();
 	}
-	return fflush(stdout) ? CLI_FAIL : CLI_OK;
+	return fflush(stdout) ? tool_stdout_failed() : CLI_OK;
 }

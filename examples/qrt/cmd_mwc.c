@@ -39,7 +39,7 @@ static int parse_seed(const char *s, struct gen *g)
 		return cli_usage_error("--seed wants X:C, got '%s'", s);
 	memcpy(buf, s, (size_t)(colon - s));
 	buf[colon - s] = '\0';
-	if (cli_parse_u32(buf, &x) || cli_parse_u32(colon + 1, &c))
+	if (cli_parse_seed32(buf, &x) || cli_parse_seed32(colon + 1, &c))
 		return cli_usage_error("--seed wants two 32-bit numbers X:C, got '%s'", s);
 	rc = g->mix ? qrt_mwcx_seed(&g->x, x, c) : qrt_mwc_seed(&g->m, x, c);
 	if (rc == QRT_ERANGE)
@@ -83,7 +83,7 @@ static int stream_raw(struct gen *g, int use_lanes, int have_bytes, uint64_t byt
 	static uint32_t words[WORDS];
 	qrt_mwc_lanes lanes;
 	qrt_mwcx_lanes lanesx;
-	int le = host_little_endian();
+	int le = host_little_endian(), rc;
 	size_t i;
 	if (use_lanes && (g->mix ? qrt_mwcx_lanes_init(&lanesx, &g->x, QRT_MWC_KERNEL_AUTO)
 				 : qrt_mwc_lanes_init(&lanes, &g->m, QRT_MWC_KERNEL_AUTO)))
@@ -109,8 +109,8 @@ static int stream_raw(struct gen *g, int use_lanes, int have_bytes, uint64_t byt
 			words_to_le(words, nw);
 		/* on a little-endian host the words already are the byte stream;
 		 * a short last word contributes its low-order bytes first */
-		if (cli_write_all(words, n))
-			return CLI_OK; /* reader closed the pipe: done */
+		if ((rc = cli_write_all(words, n)) != 0) /* reader closed the pipe: done */
+			return rc == TOOL_CLOSED ? CLI_OK : CLI_FAIL;
 		if (have_bytes)
 			bytes -= n;
 	}
@@ -143,7 +143,7 @@ int cmd_mwc(int argc, char **argv)
 				return CLI_USAGE;
 			if (seeded++)
 				return cli_usage_error("give one of --seed and --seed64, once");
-			if (cli_parse_u64(v, &s))
+			if (cli_parse_seed64(v, &s))
 				return cli_usage_error("--seed64 wants a 64-bit number, got '%s'", v);
 		} else if (cli_is_opt(a, "--count")) {
 			if (!(v = cli_optarg(argc, argv, &i, "--count")))
@@ -181,6 +181,6 @@ int cmd_mwc(int argc, char **argv)
 		return stream_raw(&g, lanes, have_bytes, bytes);
 	while (count--)
 		if (printf("%u\n", (unsigned)gen_next(&g)) < 0)
-			return CLI_FAIL;
-	return fflush(stdout) ? CLI_FAIL : CLI_OK;
+			return tool_stdout_failed();
+	return fflush(stdout) ? tool_stdout_failed() : CLI_OK;
 }

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* qrt optimize: a discrepancy-optimized N-point pattern (Nelder-Mead). */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -87,7 +88,7 @@ int cmd_optimize(int argc, char **argv)
 		} else if (cli_is_opt(argv[i], "--seed")) {
 			if (!(v = cli_optarg(argc, argv, &i, "--seed")))
 				return CLI_USAGE;
-			if (cli_parse_u64(v, &seed))
+			if (cli_parse_seed64(v, &seed))
 				return cli_usage_error("--seed wants a 64-bit number, got '%s'", v);
 		} else if (cli_is_opt(argv[i], "--out")) {
 			if (!(out = cli_optarg(argc, argv, &i, "--out")))
@@ -145,19 +146,23 @@ int cmd_optimize(int argc, char **argv)
 	}
 	{
 		FILE *f = out ? fopen(out, "w") : stdout;
+		int werr = 0;
 		if (!f) {
-			perror(out);
+			fprintf(stderr, "qrt: optimize: %s: %s\n", out, strerror(errno));
 			free(pts);
 			return CLI_FAIL;
 		}
-		fprintf(f, "# qrt optimize -n %zu --metric %s --seed %llu: %s discrepancy %.17g"
-			   " after %llu evaluations, %u restarts, %.1f s\n",
-			p.n, p.metric == QRT_OPT_EDGE ? "edge" : "star",
-			(unsigned long long)seed, p.metric == QRT_OPT_EDGE ? "edge" : "star",
-			st.best, (unsigned long long)st.evals, st.restarts, st.seconds);
-		rc = points_write(f, pts, p.n, 2);
-		if (out && fclose(f))
-			rc = -1;
+		if (fprintf(f, "# qrt optimize -n %zu --metric %s --seed %llu: %s discrepancy %.17g"
+			       " after %llu evaluations, %u restarts, %.1f s\n",
+			    p.n, p.metric == QRT_OPT_EDGE ? "edge" : "star",
+			    (unsigned long long)seed, p.metric == QRT_OPT_EDGE ? "edge" : "star",
+			    st.best, (unsigned long long)st.evals, st.restarts, st.seconds) < 0 ||
+		    points_write(f, pts, p.n, 2))
+			werr = errno;
+		if (out)
+			rc = tool_fclose(f, out, werr);
+		else
+			rc = werr ? tool_stdout_failed() : 0;
 	}
 	free(pts);
 	return rc ? CLI_FAIL : CLI_OK;

@@ -56,7 +56,7 @@ int cmd_qs(int argc, char **argv)
 		} else if (cli_is_opt(a, "--seed")) {
 			if (!(v = cli_optarg(argc, argv, &i, "--seed")))
 				return CLI_USAGE;
-			if (cli_parse_u64(v, &seed))
+			if (cli_parse_seed64(v, &seed))
 				return cli_usage_error("--seed wants a 64-bit number, got '%s'", v);
 		} else if (cli_is_opt(a, "--scramble")) {
 			if (!(v = cli_optarg(argc, argv, &i, "--scramble")))
@@ -86,9 +86,9 @@ int cmd_qs(int argc, char **argv)
 		for (d = 0; d < dims; d++)
 			if (printf(d + 1 < dims ? "%.17g " : "%.17g\n", out[d]) < 0) {
 				free(out);
-				return CLI_FAIL;
+				return tool_stdout_failed();
 			}
 	}
 	free(out);
-	return fflush(stdout) ? CLI_FAIL : CLI_OK;
+	return fflush(stdout) ? tool_stdout_failed() : CLI_OK;
 }

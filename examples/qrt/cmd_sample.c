@@ -10,7 +10,7 @@
 
 static const char usage[] =
 	"usage: qrt sample METHOD -n N [-d D] [--seed S] [--scramble none|permute|owen]\n"
-	"       qrt sample poisson [--radius R] [-n N] [--method grid|dart] [--toroidal]\n"
+	"       qrt sample poisson [--radius R] [-n N] [--method grid|dart|boundary] [--toroidal]\n"
 	"       qrt sample bestcandidate -n N [--candidates K] [--toroidal]\n"
 	"METHOD: random jitter nrooks cmj poisson bestcandidate hammersley halton\n"
 	"        sobol pmj02 optimized. Prints N points, one per line, coordinates\n"
@@ -35,8 +35,64 @@ static int print_points(const double *p, size_t n, unsigned d)
 	for (i = 0; i < n; i++)
 		for (t = 0; t < d; t++)
 			if (printf(t + 1 < d ? "%.17g " : "%.17g\n", p[i * d + t]) < 0)
-				return CLI_FAIL;
-	return fflush(stdout) ? CLI_FAIL : CLI_OK;
+				return tool_stdout_failed();
+	return fflush(stdout) ? tool_stdout_failed() : CLI_OK;
+}
+
+static int fail(const char *what, int rc)
+{
+	fprintf(stderr, "qrt: %s: %s\n", what, qrt_strerror(rc));
+	return CLI_FAIL;
+}
+
+/* The sequences (random, halton, hammersley, sobol) are computed point by
+ * point, so they stream: at most STREAM_DOUBLES coordinates are held at a
+ * time, and -n is limited only by the sequence's own index range. */
+#define STREAM_DOUBLES 8192u
+
+static int streams(int m)
+{
+	return m == M_RANDOM || m == M_HALTON || m == M_HAMMERSLEY || m == M_SOBOL;
+}
+
+static int stream_points(int m, uint64_t n, unsigned d, int scramble, uint64_t seed)
+{
+	double buf[STREAM_DOUBLES];
+	uint64_t per = STREAM_DOUBLES / d, k = 0;
+	qrt_mwc g;
+	int rc = 0;
+	qrt_mwc_seed64(&g, seed);
+	while (k < n) {
+		uint64_t c = n - k < per ? n - k : per, j;
+		unsigned t;
+		for (j = 0; j < c && !rc; j++) {
+			double *p = buf + j * d;
+			switch (m) {
+			case M_RANDOM:
+				for (t = 0; t < d; t++)
+					p[t] = qrt_mwc_double(&g);
+				break;
+			case M_HALTON:
+				rc = qrt_halton(k + j, d, scramble, seed, p);
+				break;
+			case M_HAMMERSLEY:
+				rc = qrt_hammersley(k + j, n, d, scramble, seed, p);
+				break;
+			default: /* M_SOBOL */
+				for (t = 0; t < d; t++)
+					p[t] = qrt_sobol(k + j, t, scramble, seed);
+				break;
+			}
+		}
+		if (rc)
+			return k ? fail(names[m], rc)
+				 : cli_usage_error("sample %s: %s for these arguments", names[m],
+						   qrt_strerror(rc));
+		if ((rc = print_points(buf, (size_t)c, d)) != 0)
+			return rc;
+		k += c;
+	}
+	return CLI_OK;
 }
 
 static void grid_of(uint64_t n, uint32_t *nx, uint32_t *ny)
@@ -48,12 +104,6 @@ static void grid_of(uint64_t n, uint32_t *nx, uint32_t *ny)
 		a--;
 	*nx = a ? a : 1;
 	*ny = (uint32_t)(n / *nx);
-}
-
-static int fail(const char *what, int rc)
-{
-	fprintf(stderr, "qrt: %s: %s\n", what, qrt_strerror(rc));
-	return CLI_FAIL;
 }
 
 int cmd_sample(int argc, char **argv)
@@ -99,7 +149,7 @@ int cmd_sample(int argc, char **argv)
 		} else if (cli_is_opt(a, "--seed")) {
 			if (!(v = cli_optarg(argc, argv, &i, "--seed")))
 				return CLI_USAGE;
-			if (cli_parse_u64(v, &seed))
+			if (cli_parse_seed64(v, &seed))
 				return cli_usage_error("--seed wants a 64-bit number, got '%s'", v);
 		} else if (cli_is_opt(a, "--scramble")) {
 			if (!(v = cli_optarg(argc, argv, &i, "--scramble")))
@@ -176,20 +226,18 @@ int cmd_sample(int argc, char **argv)
 		double cap = 4.0 * (1.0 + radius) * (1.0 + radius) / (3.14159 * radius * radius) + 2;
 		n = (uint64_t)cap;
 	}
+	if (m == M_SOBOL && n - 1 > QRT_SOBOL_MAX_INDEX)
+		return cli_usage_error("sample sobol: -n %llu is above the %llu points of the sequence",
+				       (unsigned long long)n,
+				       (unsigned long long)QRT_SOBOL_MAX_INDEX + 1);
+	if (streams(m))
+		return stream_points(m, n, d, scramble, seed);
 	if (n > (UINT64_C(1) << 30) || n * d > (UINT64_C(1) << 31))
 		return cli_usage_error("sample: -n %llu is too many points", (unsigned long long)n);
 	p = malloc((size_t)n * d * sizeof *p);
 	if (!p)
 		return fail("sample", QRT_ENOSPC);
-	switch (m) {
-	case M_RANDOM: {
-		qrt_mwc g;
-		size_t k;
-		qrt_mwc_seed64(&g, seed);
-		for (k = 0; k < n * d; k++)
-			p[k] = qrt_mwc_double(&g);
-		break;
-	}
+	switch (m) { /* the whole set at once (the sequences streamed above) */
 	case M_JITTER:
 	case M_CMJ: {
 		uint32_t nx, ny;
@@ -243,26 +291,6 @@ int cmd_sample(int argc, char **argv)
 			break;
 		}
 		rc = qrt_bestcandidate(p, (size_t)n, cand, torus, seed, scratch, bytes);
-		break;
-	}
-	case M_HAMMERSLEY:
-	case M_HALTON: {
-		uint64_t k;
-		for (k = 0; k < n && !rc; k++)
-			rc = m == M_HALTON ? qrt_halton(k, d, scramble, seed, p + k * d) :
-					     qrt_hammersley(k, n, d, scramble, seed, p + k * d);
-		break;
-	}
-	case M_SOBOL: {
-		uint64_t k;
-		unsigned t;
-		if (n - 1 > QRT_SOBOL_MAX_INDEX) {
-			rc = QRT_ERANGE;
-			break;
-		}
-		for (k = 0; k < n; k++)
-			for (t = 0; t < d; t++)
-				p[k * d + t] = qrt_sobol(k, t, scramble, seed);
 		break;
 	}
 	case M_OPTIMIZED: {

@@ -39,6 +39,7 @@ static void help(FILE *f)
 int main(int argc, char **argv)
 {
 	size_t i;
+	tool_begin("qrt");
 	if (argc < 2) {
 		help(stderr);
 		return CLI_USAGE;

@@ -8,38 +8,59 @@
 
 #include "points_in.h"
 
+/* Separators between coordinates (a line end never reaches them). */
+#define SPACE " \t\v\f"
+
 static int bad(const char *name, size_t line, const char *what, const char *tok)
 {
 	fprintf(stderr, "qrt: %s:%zu: %s '%s'\n", name, line, what, tok);
 	return -1;
 }
 
-/* getline() is POSIX, not C99, and MinGW lacks it: read one whole line
- * (any length) into *line with fgets. Returns its length, or -1 at EOF. */
-static long read_line(char **line, size_t *cap, FILE *f)
+/* One line of a point file: the bytes up to LF, CR or CR LF (so LF, CR-only
+ * and LF-CR files all read line by line; CR LF is one line end, LF CR two).
+ * Reads with getc, not fgets, so a NUL byte is seen: *nul is set when the
+ * line held one. Returns the line's length (without its end), -1 at EOF,
+ * -2 out of memory. */
+static long read_line(char **line, size_t *cap, FILE *f, int *nul)
 {
 	size_t len = 0;
-	if (!*line || *cap < 256) {
-		char *nl = realloc(*line, 256);
-		if (!nl)
-			return -1;
-		*line = nl;
-		*cap = 256;
-	}
-	(*line)[0] = '\0';
-	while (fgets(*line + len, (int)(*cap - len), f)) {
-		len += strlen(*line + len);
-		if (len > 0 && (*line)[len - 1] == '\n')
-			return (long)len;
-		if (len + 1 == *cap) {
-			char *nl = realloc(*line, 2 * *cap);
-			if (!nl)
-				return -1;
-			*line = nl;
-			*cap *= 2;
+	int c, any = 0;
+	*nul = 0;
+	for (;;) {
+		c = getc(f);
+		if (c == EOF)
+			break;
+		any = 1;
+		if (c == '\n')
+			break;
+		if (c == '\r') {
+			c = getc(f);
+			if (c != '\n' && c != EOF)
+				ungetc(c, f);
+			break;
 		}
+		if (c == '\0')
+			*nul = 1;
+		if (len + 1 >= *cap) {
+			size_t nc = *cap ? 2 * *cap : 256;
+			char *nl = realloc(*line, nc);
+			if (!nl)
+				return -2;
+			*line = nl;
+			*cap = nc;
+		}
+		(*line)[len++] = (char)c;
 	}
-	return len ? (long)len : -1;
+	if (!any)
+		return -1;
+	if (!*line) {
+		if (!(*line = malloc(1)))
+			return -2;
+		*cap = 1;
+	}
+	(*line)[len] = '\0';
+	return (long)len;
 }
 
 int points_read(const char *file, struct points *p)
@@ -49,7 +70,7 @@ int points_read(const char *file, struct points *p)
 	char *line = NULL;
 	size_t cap = 0, lineno = 0, have = 0, room = 0;
 	long len;
-	int rc = 0;
+	int rc = 0, nul = 0;
 	p->v = NULL;
 	p->n = 0;
 	p->d = 0;
@@ -61,15 +82,20 @@ int points_read(const char *file, struct points *p)
 			return -1;
 		}
 	}
-	while (rc == 0 && (len = read_line(&line, &cap, f)) >= 0) {
+	while (rc == 0 && (len = read_line(&line, &cap, f, &nul)) >= 0) {
 		char *s = line, *tok;
 		unsigned cnt = 0;
 		lineno++;
+		if (nul) {
+			fprintf(stderr, "qrt: %s:%zu: NUL byte (not a text file?)\n", name, lineno);
+			rc = -1;
+			break;
+		}
 		while (*s == ' ' || *s == '\t')
 			s++;
-		if (*s == '#' || *s == '\n' || *s == '\r' || *s == '\0')
+		if (*s == '#' || *s == '\0')
 			continue;
-		for (tok = strtok(s, " \t\r\n"); tok; tok = strtok(NULL, " \t\r\n")) {
+		for (tok = strtok(s, SPACE); tok; tok = strtok(NULL, SPACE)) {
 			char *end;
 			double x;
 			errno = 0;
@@ -111,6 +137,14 @@ int points_read(const char *file, struct points *p)
 			break;
 		}
 		p->n++;
+	}
+	if (rc == 0 && len == -2) {
+		fprintf(stderr, "qrt: %s:%zu: out of memory\n", name, lineno + 1);
+		rc = -1;
+	}
+	if (rc == 0 && ferror(f)) {
+		fprintf(stderr, "qrt: %s: read error: %s\n", name, strerror(errno));
+		rc = -1;
 	}
 	free(line);
 	if (f != stdin)

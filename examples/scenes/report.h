@@ -14,6 +14,8 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+
+#include "common/tool.h"
 #ifdef _WIN32
 #include <direct.h>
 #define EXP_MKDIR(p) _mkdir(p)
@@ -51,23 +53,24 @@ static inline int exp_write_pgm(const char *path, const double *v, uint32_t w, u
 {
 	FILE *f = fopen(path, "wb");
 	uint32_t x, y;
+	int err = 0;
 	if (!f) {
-		fprintf(stderr, "cannot write %s: %s\n", path, strerror(errno));
+		fprintf(stderr, "%s: cannot write %s: %s\n", tool_prog(), path, strerror(errno));
 		return -1;
 	}
-	fprintf(f, "P5\n%u %u\n255\n", (unsigned)w, (unsigned)h);
+	if (fprintf(f, "P5\n%u %u\n255\n", (unsigned)w, (unsigned)h) < 0)
+		err = errno;
 	/* row 0 of the file is the top of the image: scene y grows upwards */
-	for (y = h; y-- > 0;)
+	for (y = h; y-- > 0 && !err;)
 		for (x = 0; x < w; x++) {
 			double q = (v[(size_t)y * w + x] - lo) / (hi - lo) * 255.0 + 0.5;
 			int c = q != q ? 0 : q < 0.0 ? 0 : q > 255.0 ? 255 : (int)q;
-			fputc(c, f);
+			if (fputc(c, f) == EOF) {
+				err = errno;
+				break;
+			}
 		}
-	if (fclose(f) != 0) {
-		fprintf(stderr, "cannot write %s\n", path);
-		return -1;
-	}
-	return 0;
+	return tool_fclose(f, path, err);
 }
 
 static inline int exp_mkdir_p(const char *dir)
@@ -94,15 +97,12 @@ static inline int exp_mkdir_p(const char *dir)
 static inline int exp_parse_u32(const char *opt, const char *s, uint32_t lo, uint32_t hi,
 				uint32_t *out)
 {
-	char *end;
-	unsigned long v;
-	if (!s || !*s || *s == '-') {
+	uint64_t v;
+	if (!s || !*s) {
 		fprintf(stderr, "%s: expected a number\n", opt);
 		return -1;
 	}
-	errno = 0;
-	v = strtoul(s, &end, 10);
-	if (errno || *end || v < lo || v > hi) {
+	if (tool_parse_u64(s, TOOL_DEC, &v) || v < lo || v > hi) {
 		fprintf(stderr, "%s: '%s' is not in %lu..%lu\n", opt, s, (unsigned long)lo,
 			(unsigned long)hi);
 		return -1;
@@ -114,15 +114,12 @@ static inline int exp_parse_u32(const char *opt, const char *s, uint32_t lo, uin
 static inline int exp_parse_double(const char *opt, const char *s, double lo, double hi,
 				   double *out)
 {
-	char *end;
 	double v;
 	if (!s || !*s) {
 		fprintf(stderr, "%s: expected a number\n", opt);
 		return -1;
 	}
-	errno = 0;
-	v = strtod(s, &end);
-	if (errno || *end || !(v >= lo && v <= hi)) {
+	if (tool_parse_double(s, &v) || !(v >= lo && v <= hi)) {
 		fprintf(stderr, "%s: '%s' is not in [%g, %g]\n", opt, s, lo, hi);
 		return -1;
 	}

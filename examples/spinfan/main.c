@@ -107,6 +107,7 @@ int main(int argc, char **argv)
 	exp_sampler S0;
 	char path[1200];
 
+	tool_begin("spinfan"); /* a write error on stdout: one line, exit 1 */
 	memset(&R, 0, sizeof R);
 	R.spp = 16;
 	R.reps = 5;

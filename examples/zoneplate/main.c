@@ -110,6 +110,7 @@ int main(int argc, char **argv)
 	size_t scratch_bytes = 0;
 	char path[1200];
 
+	tool_begin("zoneplate"); /* a write error on stdout: one line, exit 1 */
 	memset(&R, 0, sizeof R);
 	R.spp = 16;
 	R.reps = 5;
