@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "qrt/discrepancy.h"
+#include "qrti_discrepancy.h"
 
 /*
  * The floating filter is Shewchuk's stage A with a looser bound (4 eps
@@ -118,11 +119,6 @@ static int exact_sign(const double *a, const double *b, const double *c)
 
 int qrt_orient2d(const double *a, const double *b, const double *c)
 {
-	double detleft = (a[0] - c[0]) * (b[1] - c[1]);
-	double detright = (a[1] - c[1]) * (b[0] - c[0]);
-	double det = detleft - detright;
-	double detsum = fabs(detleft) + fabs(detright);
-	if (detsum >= 0x1p-960 && fabs(det) > 0x1p-51 * detsum)
-		return det > 0 ? 1 : -1;
-	return exact_sign(a, b, c);
+	int s = qrti_orient_filter(a, b, c);
+	return s ? s : exact_sign(a, b, c);
 }

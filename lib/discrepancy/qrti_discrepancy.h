@@ -3,6 +3,7 @@
 #ifndef QRTI_DISCREPANCY_H
 #define QRTI_DISCREPANCY_H
 
+#include <math.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -48,6 +49,46 @@ double qrti_edge_bisectors(const double *pts, size_t n);
 /* Same, for one line a->b: counts every point in O(n). */
 double qrti_edge_line(const double *pts, size_t n, const double *a,
 		      const double *b);
+
+/* The floating filter of qrt_orient2d (see orient2d.c): the sign of the
+ * orientation of a, b, c when the rounded determinant is certain, else 0
+ * (then qrt_orient2d decides exactly). For hot loops that call it inline. */
+static inline int qrti_orient_filter(const double *a, const double *b, const double *c)
+{
+	double detleft = (a[0] - c[0]) * (b[1] - c[1]);
+	double detright = (a[1] - c[1]) * (b[0] - c[0]);
+	double det = detleft - detright;
+	double detsum = fabs(detleft) + fabs(detright);
+	if (detsum >= 0x1p-960 && fabs(det) > 0x1p-51 * detsum)
+		return det > 0 ? 1 : -1;
+	return 0;
+}
+
+/* Area of the unit square strictly below the line through a and b, which
+ * must have a[0] < b[0]: rounded arithmetic only, within a few ulps. */
+double qrti_area_below(const double *a, const double *b);
+
+/* Receives the candidate lines of the topological sweep whose value is at
+ * least `threshold` (which line() may raise). a and b are input indices
+ * (0..n-1 a point, n + c corner c) of two sites on the line; corner >= 0:
+ * the bisector of point a at that corner (b unused); -1: the line through
+ * a and b; -2: the vertical line through a and b. below/on: the points
+ * strictly below (for a vertical line: left of) and on the line; area: the
+ * area below (left of) it; v: qrti_edge_value of those. A line through
+ * three or more sites may be reported more than once with smaller counts:
+ * the largest value reported for it is its value. */
+struct qrti_edge_sink {
+	double threshold;
+	void (*line)(struct qrti_edge_sink *sink, uint32_t a, uint32_t b, int corner,
+		     double area, uint32_t below, uint32_t on, double v);
+};
+
+/* The topological sweep behind qrt_discrepancy_edge_topo (no argument
+ * checks): the discrepancy in *out, every line at or above the sink's
+ * threshold to the sink (may be NULL), and the number of arrangement
+ * vertices swept in *vertices (may be NULL). */
+int qrti_edge_topo(const double *pts, size_t n, void *scratch, size_t scratch_size,
+		   struct qrti_edge_sink *sink, double *out, uint64_t *vertices);
 
 /* Validation without the public NULL checks. */
 int qrti_check(const double *pts, size_t n, unsigned d, size_t *bad);

@@ -139,6 +139,20 @@ QRT_API int qrt_discrepancy_edge(const double *pts, size_t n, void *scratch,
  */
 QRT_API int qrt_discrepancy_edge_brute(const double *pts, size_t n, double *out);
 
+/** Scratch bytes qrt_discrepancy_edge_topo() needs for n points (about 48 n). */
+QRT_API size_t qrt_discrepancy_edge_topo_scratch_size(size_t n);
+
+/**
+ * The same value as qrt_discrepancy_edge() in O(n^2) time and O(n) memory:
+ * a topological sweep (Edelsbrunner and Guibas) of the arrangement of the
+ * dual lines of the points and corners, which meets every line through two
+ * of them once with the counts on each side known, plus the vertical and
+ * corner-bisecting lines. Collinear points and duplicates are handled
+ * exactly (simulation of simplicity); see lib/discrepancy/edge_topo.c.
+ */
+QRT_API int qrt_discrepancy_edge_topo(const double *pts, size_t n, void *scratch,
+				      size_t scratch_size, double *out);
+
 /**
  * The sign of the orientation of (a, b, c) (each two doubles): +1 when c is
  * left of the directed line a->b, -1 right, 0 exactly collinear. Exact for
