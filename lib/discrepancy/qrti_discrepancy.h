@@ -90,6 +90,23 @@ struct qrti_edge_sink {
 int qrti_edge_topo(const double *pts, size_t n, void *scratch, size_t scratch_size,
 		   struct qrti_edge_sink *sink, double *out, uint64_t *vertices);
 
+/* One pass of the 2D star sweep (lib/discrepancy/star.c) over m points
+ * given by their indices sorted by x (xo) and by y (yo), point k at
+ * pts[k*stride] (x) and pts[k*stride + 1] (y). With open set, returns the
+ * largest scale*dn*x*y - #{points in [0,x) x [0,y)} over x, y from the
+ * points' coordinates and 1; else the largest #{points in [0,x] x [0,y]} -
+ * scale*dn*x*y over x, y < 1 from the points. work: qrti_star2d_work_size(m)
+ * bytes, any alignment; yrank: an array indexed by the point indices. */
+size_t qrti_star2d_work_size(size_t m);
+double qrti_star2d_pass(const double *pts, size_t stride, const uint32_t *xo,
+			const uint32_t *yo, size_t m, double scale, double dn, int open,
+			void *work, uint32_t *yrank);
+
+/* The slab sweep behind qrt_discrepancy_star3d (no argument checks;
+ * scratch of the public size): *swept (may be NULL) gets the number of
+ * slabs swept with the 2-D pass, out of at most 2n + 1. */
+int qrti_star3d(const double *pts, size_t n, void *scratch, double *out, uint64_t *swept);
+
 /* Validation without the public NULL checks. */
 int qrti_check(const double *pts, size_t n, unsigned d, size_t *bad);
 

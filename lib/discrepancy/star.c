@@ -227,23 +227,88 @@ static double kst_max_at(struct kst *k, size_t m, double t)
 	return k->nd[0].s * t + k->nd[0].b;
 }
 
+size_t qrti_star2d_work_size(size_t m)
+{
+	/* 2(m+1) tree nodes, m+1 leaf slopes */
+	return qrti_bytes(m + 1, 2 * sizeof(struct kst_node) + sizeof(double), QRTI_SCRATCH_SLACK);
+}
+
+double qrti_star2d_pass(const double *pts, size_t stride, const uint32_t *xo,
+			const uint32_t *yo, size_t m, double scale, double dn, int open,
+			void *work, uint32_t *yrank)
+{
+	struct kst k;
+	double *slope, best = 0;
+	size_t i, nl = 0;
+	k.nd = qrti_align16(work);
+	slope = (double *)(k.nd + 2 * (m + 1));
+	/* leaves: distinct y (open: and 1; closed: only y < 1) */
+	for (i = 0; i < m; i++) {
+		double y = pts[stride * yo[i] + 1];
+		if (!open && y >= 1.0)
+			break;
+		if (nl == 0 || y != pts[stride * yo[i - 1] + 1])
+			slope[nl++] = open ? scale * y : -(scale * y);
+		yrank[yo[i]] = (uint32_t)(nl - 1);
+	}
+	if (open && (nl == 0 || pts[stride * yo[m - 1] + 1] != 1.0))
+		slope[nl++] = scale;
+	if (nl == 0)
+		return 0; /* closed: every y is 1, no closed box holds a point */
+	k.slope = slope;
+	k.t = 0;
+	kst_build(&k, 0, 0, nl);
+	i = 0;
+	while (i < m) {
+		double x = pts[stride * xo[i]];
+		size_t j = i;
+		if (x >= 1.0)
+			break;
+		if (open) {
+			double v = kst_max_at(&k, nl, dn * x);
+			if (v > best)
+				best = v;
+		}
+		for (; j < m && pts[stride * xo[j]] == x; j++) {
+			size_t q = xo[j];
+			if (open)
+				kst_add(&k, 0, 0, nl, yrank[q] + 1, -1);
+			else if (pts[stride * q + 1] < 1.0)
+				kst_add(&k, 0, 0, nl, yrank[q], 1);
+		}
+		if (!open) {
+			double v = kst_max_at(&k, nl, dn * x);
+			if (v > best)
+				best = v;
+		}
+		i = j;
+	}
+	if (open) {
+		double v = kst_max_at(&k, nl, dn);
+		if (v > best)
+			best = v;
+	}
+	return best;
+}
+
 size_t qrt_discrepancy_star2d_scratch_size(size_t n)
 {
+	size_t w;
 	if (n > QRT_DISCREPANCY_MAX_N)
 		return SIZE_MAX;
-	/* 2(n+1) tree nodes, n+1 leaf slopes, then xorder, yorder, tmp,
-	 * yrank (u32) */
-	return qrti_bytes(n, 2 * sizeof(struct kst_node) + sizeof(double) + 4 * sizeof(uint32_t),
-			  2 * sizeof(struct kst_node) + sizeof(double) + QRTI_SCRATCH_SLACK);
+	/* the pass's work area, then xorder, yorder, tmp, yrank (u32) */
+	w = qrti_star2d_work_size(n);
+	if (w == SIZE_MAX || n > (SIZE_MAX - w - QRTI_SCRATCH_SLACK) / (4 * sizeof(uint32_t)))
+		return SIZE_MAX;
+	return w + 4 * sizeof(uint32_t) * n + QRTI_SCRATCH_SLACK;
 }
 
 int qrt_discrepancy_star2d(const double *pts, size_t n, void *scratch,
 			   size_t scratch_size, double *out)
 {
 	uint32_t *xo, *yo, *tmp, *yrank;
-	double *slope, dn = (double)n, best = 0;
-	size_t i, m, pass;
-	struct kst k;
+	double dn = (double)n, open, closed;
+	size_t i, w;
 	unsigned char *p;
 	int rc = check_n(pts, n, out);
 	if (rc)
@@ -252,70 +317,19 @@ int qrt_discrepancy_star2d(const double *pts, size_t n, void *scratch,
 		return rc;
 	if (!scratch || scratch_size < qrt_discrepancy_star2d_scratch_size(n))
 		return QRT_ENOSPC;
-	p = qrti_align16(scratch);
-	k.nd = (struct kst_node *)p;
-	slope = (double *)(k.nd + 2 * (n + 1));
-	xo = (uint32_t *)(slope + (n + 1));
+	w = qrti_star2d_work_size(n);
+	p = scratch;
+	xo = (uint32_t *)qrti_align16(p + w);
 	yo = xo + n;
 	tmp = yo + n;
 	yrank = tmp + n;
-
 	for (i = 0; i < n; i++)
 		xo[i] = yo[i] = (uint32_t)i;
 	qrti_sort_by_key(xo, tmp, n, pts, 2);
 	qrti_sort_by_key(yo, tmp, n, pts + 1, 2);
-
-	for (pass = 0; pass < 2; pass++) {
-		int open = pass == 0;
-		/* leaves: distinct y (open: and 1; closed: only y < 1) */
-		m = 0;
-		for (i = 0; i < n; i++) {
-			double y = pts[2 * (size_t)yo[i] + 1];
-			if (!open && y >= 1.0)
-				break;
-			if (m == 0 || y != (open ? slope[m - 1] : -slope[m - 1]))
-				slope[m++] = open ? y : -y;
-			yrank[yo[i]] = (uint32_t)(m - 1);
-		}
-		if (open && (m == 0 || slope[m - 1] != 1.0))
-			slope[m++] = 1.0;
-		if (m == 0)
-			continue; /* closed: every y is 1, no closed box holds a point */
-		k.slope = slope;
-		k.t = 0;
-		kst_build(&k, 0, 0, m);
-		i = 0;
-		while (i < n) {
-			double x = pts[2 * (size_t)xo[i]];
-			size_t j = i;
-			if (x >= 1.0)
-				break;
-			if (open) {
-				double v = kst_max_at(&k, m, dn * x);
-				if (v > best)
-					best = v;
-			}
-			for (; j < n && pts[2 * (size_t)xo[j]] == x; j++) {
-				size_t q = xo[j];
-				if (open)
-					kst_add(&k, 0, 0, m, yrank[q] + 1, -1);
-				else if (pts[2 * q + 1] < 1.0)
-					kst_add(&k, 0, 0, m, yrank[q], 1);
-			}
-			if (!open) {
-				double v = kst_max_at(&k, m, dn * x);
-				if (v > best)
-					best = v;
-			}
-			i = j;
-		}
-		if (open) {
-			double v = kst_max_at(&k, m, dn);
-			if (v > best)
-				best = v;
-		}
-	}
-	*out = best / dn;
+	open = qrti_star2d_pass(pts, 2, xo, yo, n, 1.0, dn, 1, p, yrank);
+	closed = qrti_star2d_pass(pts, 2, xo, yo, n, 1.0, dn, 0, p, yrank);
+	*out = (open > closed ? open : closed) / dn;
 	return 0;
 }
 

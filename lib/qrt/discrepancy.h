@@ -95,6 +95,20 @@ QRT_API int qrt_discrepancy_star2d(const double *pts, size_t n, void *scratch,
 QRT_API int qrt_discrepancy_star_brute(const double *pts, size_t n, unsigned d,
 				       double *out);
 
+/** Scratch bytes qrt_discrepancy_star3d() needs for n points (about 100 n). */
+QRT_API size_t qrt_discrepancy_star3d_scratch_size(size_t n);
+
+/**
+ * 3D star discrepancy of n points (x, y, z interleaved), exact, with the
+ * box conventions above: a sweep in z in which each slab (the points below
+ * a z value) is the 2D problem with the area scaled by z, solved by the
+ * kinetic sweep of qrt_discrepancy_star2d(), and slabs whose value is
+ * bounded by their swept neighbours below the best so far are skipped.
+ * O(n^2 log^2 n) at worst, far less in practice (docs/discrepancy.md).
+ */
+QRT_API int qrt_discrepancy_star3d(const double *pts, size_t n, void *scratch,
+				   size_t scratch_size, double *out);
+
 /** Which L2 discrepancy qrt_discrepancy_l2() computes. */
 enum qrt_l2_kind {
 	QRT_L2_STAR = 0,       /**< Warnock's L2-star (anchored boxes) */
