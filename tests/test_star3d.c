@@ -175,6 +175,97 @@ static void axis_symmetry(void **state)
 	}
 }
 
+static double ta(const double *p, size_t n, unsigned d, uint64_t iters, uint64_t seed)
+{
+	struct qrt_star_ta_params pa;
+	size_t ss = qrt_discrepancy_star_ta_scratch_size(n, d);
+	void *s = malloc(ss);
+	double v = -1;
+	assert_non_null(s);
+	pa.iterations = iters;
+	pa.trials = 2;
+	pa.seed = seed;
+	assert_int_equal(qrt_discrepancy_star_ta(p, n, d, &pa, s, ss, &v), 0);
+	free(s);
+	return v;
+}
+
+/* The lower bound on small sets in d = 1..6 against the brute force: never
+ * above it, equal on most (the count is printed; docs/discrepancy.md). */
+static void ta_lower_bound(void **state)
+{
+	static double p[16 * 6];
+	qrt_mwc g;
+	unsigned d;
+	int total = 0, reached = 0;
+	(void)state;
+	qrt_mwc_seed64(&g, 53);
+	for (d = 1; d <= 6; d++) {
+		int sets = d <= 3 ? 20 : (d == 4 ? 40 : (d == 5 ? 20 : 12)), set, here = 0;
+		for (set = 0; set < sets; set++) {
+			/* the brute force is O(n^(d+1) d) */
+			size_t n = 4 + (size_t)set % (d <= 4 ? 12 : (d == 5 ? 7 : 5));
+			double lb, ex;
+			fill(&g, p, n, d, set % 4);
+			lb = ta(p, n, d, 2000, (uint64_t)set);
+			ex = brute(p, n, d);
+			if (lb > ex + 1e-15)
+				fail_msg("d=%u set %d: lower bound %.17g above exact %.17g", d, set, lb,
+					 ex);
+			here += lb >= ex - TOL;
+		}
+		print_message("d=%u: the lower bound reaches the exact value on %d of %d sets\n",
+			      d, here, sets);
+		total += sets;
+		reached += here;
+	}
+	assert_true(reached >= total * 9 / 10);
+	/* a larger 3D set against the slab sweep */
+	{
+		static double q[3 * 300];
+		double ex, lb;
+		fill(&g, q, 300, 3, 0);
+		ex = star3d(q, 300, NULL);
+		lb = ta(q, 300, 3, 5000, 1);
+		assert_true(lb <= ex + 1e-15);
+		assert_true(lb >= 0.95 * ex);
+	}
+}
+
+static void ta_errors(void **state)
+{
+	double p[8] = { 0.5, 0.5, 0.5, 0.5, 0.25, 0.25, 0.25, 0.25 }, v = 7, w;
+	struct qrt_star_ta_params pa = { 100, 1, 9 };
+	size_t ss = qrt_discrepancy_star_ta_scratch_size(2, 4);
+	void *s = malloc(ss);
+	(void)state;
+	assert_int_equal(qrt_discrepancy_star_ta(p, 2, 4, NULL, s, ss, &v), QRT_EINVAL);
+	assert_int_equal(qrt_discrepancy_star_ta(p, 0, 4, &pa, s, ss, &v), QRT_EINVAL);
+	assert_int_equal(qrt_discrepancy_star_ta(p, 2, 0, &pa, s, ss, &v), QRT_EINVAL);
+	assert_int_equal(qrt_discrepancy_star_ta(p, 1, QRT_DISCREPANCY_TA_MAX_DIM + 1, &pa, s, ss,
+						 &v),
+			 QRT_ERANGE);
+	assert_int_equal(qrt_discrepancy_star_ta(p, 2, 4, &pa, s, ss - 1, &v), QRT_ENOSPC);
+	pa.iterations = 0;
+	assert_int_equal(qrt_discrepancy_star_ta(p, 2, 4, &pa, s, ss, &v), QRT_EINVAL);
+	pa.iterations = 100;
+	pa.trials = 0;
+	assert_int_equal(qrt_discrepancy_star_ta(p, 2, 4, &pa, s, ss, &v), QRT_EINVAL);
+	pa.trials = 1;
+	p[7] = NAN;
+	assert_int_equal(qrt_discrepancy_star_ta(p, 2, 4, &pa, s, ss, &v), QRT_ENUMERIC);
+	assert_true(v == 7);
+	p[7] = 0.25;
+	/* deterministic for a seed */
+	assert_int_equal(qrt_discrepancy_star_ta(p, 2, 4, &pa, s, ss, &v), 0);
+	assert_int_equal(qrt_discrepancy_star_ta(p, 2, 4, &pa, s, ss, &w), 0);
+	assert_true(v == w);
+	assert_int_equal(qrt_discrepancy_star_ta_scratch_size(0, 4), SIZE_MAX);
+	assert_int_equal(qrt_discrepancy_star_ta_scratch_size(4, QRT_DISCREPANCY_TA_MAX_DIM + 1),
+			 SIZE_MAX);
+	free(s);
+}
+
 static void errors(void **state)
 {
 	double p[6] = { 0.5, 0.5, 0.5, 0.25, 0.25, 0.25 }, v = 7;
@@ -203,6 +294,8 @@ int main(void)
 		cmocka_unit_test(known_values),
 		cmocka_unit_test(axis_symmetry),
 		cmocka_unit_test(errors),
+		cmocka_unit_test(ta_lower_bound),
+		cmocka_unit_test(ta_errors),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

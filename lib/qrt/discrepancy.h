@@ -109,6 +109,33 @@ QRT_API size_t qrt_discrepancy_star3d_scratch_size(size_t n);
 QRT_API int qrt_discrepancy_star3d(const double *pts, size_t n, void *scratch,
 				   size_t scratch_size, double *out);
 
+/** Largest dimension qrt_discrepancy_star_ta() accepts. */
+#define QRT_DISCREPANCY_TA_MAX_DIM 64
+
+/** Effort of qrt_discrepancy_star_ta(). */
+struct qrt_star_ta_params {
+	uint64_t iterations; /**< steps of each search (>= 1); 10^4 to 10^5 is usual */
+	unsigned trials;     /**< independent restarts (>= 1) */
+	uint64_t seed;       /**< seeds the qrt_mwc of the walk */
+};
+
+/** Scratch bytes qrt_discrepancy_star_ta() needs (about 8 n d + 13 n);
+ * SIZE_MAX for n = 0, d = 0 or d too large. */
+QRT_API size_t qrt_discrepancy_star_ta_scratch_size(size_t n, unsigned d);
+
+/**
+ * A lower bound on the star discrepancy in any dimension 1 <= d <=
+ * QRT_DISCREPANCY_TA_MAX_DIM by threshold accepting (after Gnewuch,
+ * Wahlstrom and Winzen 2012): a random walk over the corners of the grid
+ * of point coordinates, valued at snapped boxes, for vol - count and for
+ * count - vol. Every value is that of a real box, counted exactly, so the
+ * result never exceeds qrt_discrepancy_star_brute(); it often equals it
+ * (docs/discrepancy.md). Deterministic for a seed; O(iterations trials n d).
+ */
+QRT_API int qrt_discrepancy_star_ta(const double *pts, size_t n, unsigned d,
+				    const struct qrt_star_ta_params *p, void *scratch,
+				    size_t scratch_size, double *out);
+
 /** Which L2 discrepancy qrt_discrepancy_l2() computes. */
 enum qrt_l2_kind {
 	QRT_L2_STAR = 0,       /**< Warnock's L2-star (anchored boxes) */
