@@ -11,13 +11,18 @@
 #include "points_in.h"
 
 static const char usage[] =
-	"usage: qrt discrepancy MEASURE [--algorithm fast|brute] [--squared] [--force] [FILE]\n"
+	"usage: qrt discrepancy MEASURE [--algorithm ALG] [--squared] [--force] [FILE]\n"
 	"MEASURE: star, edge, l2star, centered, wraparound, mixture.\n"
+	"ALG for edge: fast (= topo, the O(n^2) topological sweep), sweep (the\n"
+	"O(n^2 log n) angular sweep) or brute (O(n^3)). For star: fast (exact, d <= 3;\n"
+	"the default there), brute (any d; the default for d > 3) or ta, a lower bound\n"
+	"by threshold accepting in any d (--iterations N, default 20000, --trials N,\n"
+	"default 3, --seed N, default 1).\n"
 	"Reads one point per line (whitespace-separated coordinates in [0,1];\n"
 	"blank lines and lines starting with # are skipped) from FILE or stdin\n"
 	"and prints the discrepancy with %.17g. --squared prints the square of an\n"
 	"L2 discrepancy (what SciPy returns for CD, WD and MD).\n"
-	"The brute-force algorithms (star in d > 2, or --algorithm brute) refuse a\n"
+	"The brute-force algorithms (star in d > 3, or --algorithm brute) refuse a\n"
 	"point set whose estimated cost is above 1e10 steps (see qrt(1)); --force\n"
 	"runs them anyway.\n";
 
@@ -62,6 +67,9 @@ int cmd_discrepancy(int argc, char **argv)
 {
 	const char *file = NULL, *alg = NULL, *mname = NULL;
 	int squared = 0, force = 0, i, rc = 0, brute;
+	struct qrt_star_ta_params ta = { 20000, 3, 1 };
+	static const char *const algs[] = { "fast", "topo", "sweep", "brute", "ta" };
+	size_t a;
 	size_t k;
 	enum measure m = M_STAR;
 	struct points pts;
@@ -73,8 +81,31 @@ int cmd_discrepancy(int argc, char **argv)
 		} else if (cli_is_opt(argv[i], "--algorithm")) {
 			if (!(alg = cli_optarg(argc, argv, &i, "--algorithm")))
 				return CLI_USAGE;
-			if (strcmp(alg, "fast") && strcmp(alg, "brute"))
-				return cli_usage_error("--algorithm wants fast or brute, got '%s'", alg);
+			for (a = 0; a < sizeof algs / sizeof algs[0] && strcmp(alg, algs[a]); a++)
+				;
+			if (a == sizeof algs / sizeof algs[0])
+				return cli_usage_error("--algorithm wants fast, topo, sweep, brute or "
+						       "ta, got '%s'", alg);
+		} else if (cli_is_opt(argv[i], "--iterations")) {
+			const char *v = cli_optarg(argc, argv, &i, "--iterations");
+			if (!v)
+				return CLI_USAGE;
+			if (cli_parse_u64(v, &ta.iterations) || ta.iterations == 0)
+				return cli_usage_error("--iterations wants a count >= 1, got '%s'", v);
+		} else if (cli_is_opt(argv[i], "--trials")) {
+			const char *v = cli_optarg(argc, argv, &i, "--trials");
+			uint32_t u;
+			if (!v)
+				return CLI_USAGE;
+			if (cli_parse_u32(v, &u) || u == 0)
+				return cli_usage_error("--trials wants a count >= 1, got '%s'", v);
+			ta.trials = u;
+		} else if (cli_is_opt(argv[i], "--seed")) {
+			const char *v = cli_optarg(argc, argv, &i, "--seed");
+			if (!v)
+				return CLI_USAGE;
+			if (cli_parse_seed64(v, &ta.seed))
+				return cli_usage_error("--seed wants a number, got '%s'", v);
 		} else if (!strcmp(argv[i], "--squared")) {
 			squared = 1;
 		} else if (!strcmp(argv[i], "--force")) {
@@ -107,12 +138,31 @@ int cmd_discrepancy(int argc, char **argv)
 	brute = alg && !strcmp(alg, "brute");
 	switch (m) {
 	case M_STAR:
-		if (pts.d > 2 && alg && !brute) {
+		if (alg && (!strcmp(alg, "topo") || !strcmp(alg, "sweep"))) {
 			points_free(&pts);
-			return cli_usage_error("star: no fast algorithm for d = %u > 2; "
-					       "use --algorithm brute", pts.d);
+			return cli_usage_error("star: --algorithm %s is an edge algorithm", alg);
 		}
-		if (brute || pts.d > 2) {
+		if (alg && !strcmp(alg, "ta")) {
+			size_t ss = qrt_discrepancy_star_ta_scratch_size(pts.n, pts.d);
+			void *s = ss == SIZE_MAX ? NULL : malloc(ss);
+			if (!s) {
+				points_free(&pts);
+				if (ss == SIZE_MAX)
+					return cli_usage_error("star: ta takes d <= %d, not %u",
+							       QRT_DISCREPANCY_TA_MAX_DIM, pts.d);
+				fprintf(stderr, "qrt: out of memory\n");
+				return CLI_FAIL;
+			}
+			rc = qrt_discrepancy_star_ta(pts.v, pts.n, pts.d, &ta, s, ss, &v);
+			free(s);
+			break;
+		}
+		if (pts.d > 3 && alg && !brute) {
+			points_free(&pts);
+			return cli_usage_error("star: no exact fast algorithm for d = %u > 3; "
+					       "use --algorithm brute, or ta for a lower bound", pts.d);
+		}
+		if (brute || pts.d > 3) {
 			if ((rc = brute_guard(0, pts.n, pts.d, force)) != 0) {
 				points_free(&pts);
 				return rc;
@@ -120,7 +170,8 @@ int cmd_discrepancy(int argc, char **argv)
 			rc = qrt_discrepancy_star_brute(pts.v, pts.n, pts.d, &v);
 		} else {
 			size_t ss = pts.d == 1 ? qrt_discrepancy_star1d_scratch_size(pts.n)
-					       : qrt_discrepancy_star2d_scratch_size(pts.n);
+				    : pts.d == 2 ? qrt_discrepancy_star2d_scratch_size(pts.n)
+						 : qrt_discrepancy_star3d_scratch_size(pts.n);
 			void *s = malloc(ss);
 			if (!s) {
 				points_free(&pts);
@@ -128,7 +179,8 @@ int cmd_discrepancy(int argc, char **argv)
 				return CLI_FAIL;
 			}
 			rc = pts.d == 1 ? qrt_discrepancy_star1d(pts.v, pts.n, s, ss, &v)
-					: qrt_discrepancy_star2d(pts.v, pts.n, s, ss, &v);
+			     : pts.d == 2 ? qrt_discrepancy_star2d(pts.v, pts.n, s, ss, &v)
+					  : qrt_discrepancy_star3d(pts.v, pts.n, s, ss, &v);
 			free(s);
 		}
 		break;
@@ -137,6 +189,10 @@ int cmd_discrepancy(int argc, char **argv)
 			points_free(&pts);
 			return cli_usage_error("edge: points must have 2 coordinates, not %u", pts.d);
 		}
+		if (alg && !strcmp(alg, "ta")) {
+			points_free(&pts);
+			return cli_usage_error("edge: --algorithm ta is a star algorithm");
+		}
 		if (brute) {
 			if ((rc = brute_guard(1, pts.n, 2, force)) != 0) {
 				points_free(&pts);
@@ -144,14 +200,17 @@ int cmd_discrepancy(int argc, char **argv)
 			}
 			rc = qrt_discrepancy_edge_brute(pts.v, pts.n, &v);
 		} else {
-			size_t ss = qrt_discrepancy_edge_scratch_size(pts.n);
+			int angular = alg && !strcmp(alg, "sweep");
+			size_t ss = angular ? qrt_discrepancy_edge_scratch_size(pts.n)
+					    : qrt_discrepancy_edge_topo_scratch_size(pts.n);
 			void *s = malloc(ss);
 			if (!s) {
 				points_free(&pts);
 				fprintf(stderr, "qrt: out of memory\n");
 				return CLI_FAIL;
 			}
-			rc = qrt_discrepancy_edge(pts.v, pts.n, s, ss, &v);
+			rc = angular ? qrt_discrepancy_edge(pts.v, pts.n, s, ss, &v)
+				     : qrt_discrepancy_edge_topo(pts.v, pts.n, s, ss, &v);
 			free(s);
 		}
 		break;

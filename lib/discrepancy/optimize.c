@@ -21,7 +21,7 @@ struct run {
 
 static size_t disc_size(size_t n, enum qrt_opt_metric m)
 {
-	return m == QRT_OPT_EDGE ? qrt_discrepancy_edge_scratch_size(n)
+	return m == QRT_OPT_EDGE ? qrt_discrepancy_edge_topo_scratch_size(n)
 				 : qrt_discrepancy_star2d_scratch_size(n);
 }
 
@@ -58,7 +58,7 @@ static double eval(struct run *r, double *x)
 	for (i = 0; i < r->dim; i++)
 		x[i] = x[i] < 0 ? 0 : (x[i] > 1 ? 1 : x[i]);
 	rc = r->p->metric == QRT_OPT_EDGE
-		     ? qrt_discrepancy_edge(x, r->p->n, r->dscratch, r->dsize, &v)
+		     ? qrt_discrepancy_edge_topo(x, r->p->n, r->dscratch, r->dsize, &v)
 		     : qrt_discrepancy_star2d(x, r->p->n, r->dscratch, r->dsize, &v);
 	if (rc)
 		v = HUGE_VAL; /* cannot happen for clamped finite input */

@@ -20,7 +20,7 @@ extern "C" {
 
 /** The objective. */
 enum qrt_opt_metric {
-	QRT_OPT_EDGE = 0, /**< qrt_discrepancy_edge(), O(N^2 log N) per evaluation */
+	QRT_OPT_EDGE = 0, /**< qrt_discrepancy_edge_topo(), O(N^2) per evaluation */
 	QRT_OPT_STAR = 1  /**< qrt_discrepancy_star2d(), O(N log^2 N) per evaluation */
 };
 

@@ -195,7 +195,9 @@ rc=$(cat "$T/rc")
 
 # ---- hangs: the brute-force cost guard -------------------------------------
 $QRT sample random -n 1000 -d 3 --seed 2 > "$T/p1000x3"
-expect 2 'about 3e+12 steps.*limit of 1e+10; --force' $QRT discrepancy star "$T/p1000x3"
+expect 2 'about 3e+12 steps.*limit of 1e+10; --force' $QRT discrepancy star --algorithm brute "$T/p1000x3"
+# (in 3-D the default is the exact slab sweep, which needs no guard)
+expect 0 '^0\.' $QRT discrepancy star "$T/p1000x3"
 $QRT sample random -n 12 -d 16 --seed 2 > "$T/p12x16"
 expect 2 '12 points in 16-D takes about 1.3e+20 steps' $QRT discrepancy star "$T/p12x16"
 expect 2 'above the limit' $QRT discrepancy star --algorithm brute "$T/p12x16"
@@ -204,7 +206,7 @@ expect 2 'edge: the brute force on 2200 points in 2-D takes about 1.1e+10 steps 
 	$QRT discrepancy edge --algorithm brute "$T/p2200"
 # below the limit it runs, and --force changes nothing but the guard
 $QRT sample random -n 8 -d 3 --seed 2 > "$T/p8x3"
-same_out "discrepancy star $T/p8x3" "discrepancy star --force $T/p8x3"
+same_out "discrepancy star --algorithm brute $T/p8x3" "discrepancy star --algorithm brute --force $T/p8x3"
 same_out "discrepancy edge --algorithm brute $T/pts" "discrepancy edge --algorithm brute --force $T/pts"
 
 # ---- allocations: read first; stream the sequences -------------------------
