@@ -1,19 +1,24 @@
 # SPDX-License-Identifier: MIT
 # Optimized patterns (examples/optimize-patterns): regenerate the shipped
-# tables, and measure discrepancy reached against optimizer time (N = 16).
+# tables (about an hour of CPU at OPT_SCALE=1), and plot the edge
+# discrepancy reached against optimizer time for N = 256, 1024, 4096
+# (about 35 minutes at OPT_COST_SCALE=1). Both run under nice.
 OPT_SCALE ?= 1
-OPT_COST_SECONDS ?= 30
-OPT_COST_SEEDS ?= 3
+OPT_COST_SCALE ?= 1
+DEB_PACKAGES += gnuplot-nox
 
 .PHONY: optimized-tables optimize-cost
 optimized-tables: $(B)/optimize-patterns$(EXE)
-	$(B)/optimize-patterns$(EXE) tables lib/sampling/optimized_tables.c $(OPT_SCALE) | tee $(B)/optimized-tables.md
+	nice $(B)/optimize-patterns$(EXE) tables lib/sampling/optimized_tables.c $(OPT_SCALE) | tee $(B)/optimized-tables.md
 
 optimize-cost: $(B)/optimize-patterns$(EXE)
-	$(B)/optimize-patterns$(EXE) cost $(OPT_COST_SECONDS) $(OPT_COST_SEEDS) | tee $(B)/optimize-cost.md
+	@mkdir -p docs/img
+	nice $(B)/optimize-patterns$(EXE) cost $(B)/optimize-cost.dat $(OPT_COST_SCALE) | tee $(B)/optimize-cost.md
+	gnuplot -e "data='$(B)/optimize-cost.dat'; out='docs/img/optimize-cost.png'" examples/optimize-patterns/cost.gp
 
 # The comparison table of every 2D sampler (star, edge, L2-star at
-# N = 16 .. 4096): docs/discrepancy-compare.md. About 2 minutes.
+# N = 16 .. 4096) and the margins of the optimized patterns against the best
+# of 100 seeds of the others: docs/discrepancy-compare.md. About 5 minutes.
 .PHONY: compare
 compare: $(B)/discrepancy-compare$(EXE)
 	@{ echo "# Discrepancy of the 2D samplers"; echo; \

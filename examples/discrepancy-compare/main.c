@@ -2,8 +2,9 @@
 /*
  * discrepancy-compare: star, edge and L2-star discrepancy of every 2D
  * sampler at N = 16, 64, 256, 1024, 4096 (mean and standard deviation over
- * seeds for the random ones), as markdown tables. `make compare` writes
- * docs/discrepancy-compare.md with it.
+ * seeds for the random ones), as markdown tables; then the margin of the
+ * optimized patterns over the best of 100 seeds of each of the others
+ * (issue 14). `make compare` writes docs/discrepancy-compare.md with it.
  *
  *   discrepancy-compare [MAXN]
  */
@@ -20,11 +21,12 @@
 #include "qrt/sequences.h"
 
 enum { P_RANDOM, P_JITTER, P_NROOKS, P_POISSON, P_BEST, P_HAMMERSLEY, P_HALTON, P_SOBOL,
-       P_OPTIMIZED, NPAT };
+       P_PMJ02, P_CMJ, P_OPTIMIZED, NPAT };
 static const char *pname[NPAT] = { "random", "jittered", "N-rooks", "Poisson-disk (dart)",
 				   "best-candidate (k=10)", "Hammersley", "Halton (2,3)",
-				   "Sobol' (Owen)", "optimized (edge)" };
-static const int randomized[NPAT] = { 1, 1, 1, 1, 1, 0, 0, 1, 0 };
+				   "Sobol' (Owen)", "PMJ02", "CMJ (correlated multi-jittered)",
+				   "optimized (edge)" };
+static const int randomized[NPAT] = { 1, 1, 1, 1, 1, 0, 0, 1, 1, 1, 0 };
 
 static const size_t sizes[] = { 16, 64, 256, 1024, 4096 };
 #define NSIZES (sizeof sizes / sizeof sizes[0])
@@ -111,6 +113,18 @@ static int make(int k, double *p, size_t n, uint64_t seed)
 		for (i = 0; i < 2 * n; i++)
 			p[i] = qrt_sobol(i / 2, (unsigned)(i % 2), QRT_SCRAMBLE_OWEN, seed);
 		break;
+	case P_PMJ02: {
+		void *s;
+		bytes = qrt_pmj02_scratch_size(n);
+		s = malloc(bytes);
+		rc = qrt_pmj02(p, n, seed, s, bytes);
+		free(s);
+		break;
+	}
+	case P_CMJ:
+		grid_of(n, &nx, &ny);
+		rc = qrt_pattern_cmj(p, nx, ny, seed);
+		break;
 	case P_OPTIMIZED: {
 		const double *t;
 		if (qrt_optimized_pattern(n, &t, NULL))
@@ -124,6 +138,54 @@ static int make(int k, double *p, size_t n, uint64_t seed)
 	return 1;
 }
 
+/* The edge discrepancy of the optimized pattern of each large N against the
+ * best of 100 seeds of each randomized pattern that is competitive there
+ * (and Hammersley), all measured by qrt_discrepancy_edge_topo. */
+static void margins(double *p, void *s, size_t ss, size_t maxn)
+{
+	static const size_t mn[] = { 256, 1024, 4096 };
+	static const int others[] = { P_SOBOL, P_PMJ02, P_CMJ, P_JITTER, P_HAMMERSLEY };
+	unsigned a, b;
+	printf("\n### Margins of the optimized patterns (edge discrepancy)\n\n"
+	       "Best of 100 seeds (1000 .. 1099) of each randomized pattern, all measured "
+	       "by the same exact code (qrt_discrepancy_edge_topo); the margin is "
+	       "1 - optimized / best other.\n\n| N |");
+	for (b = 0; b < sizeof others / sizeof others[0]; b++)
+		printf(" %s |", pname[others[b]]);
+	printf(" optimized | margin |\n|---|");
+	for (b = 0; b <= sizeof others / sizeof others[0]; b++)
+		printf("---|");
+	printf("---|\n");
+	for (a = 0; a < sizeof mn / sizeof mn[0] && mn[a] <= maxn; a++) {
+		size_t n = mn[a];
+		double best = HUGE_VAL, opt;
+		int rc;
+		printf("| %zu |", n);
+		for (b = 0; b < sizeof others / sizeof others[0]; b++) {
+			unsigned seed, ns = randomized[others[b]] ? 100 : 1;
+			double lo = HUGE_VAL, v;
+			for (seed = 0; seed < ns; seed++) {
+				make(others[b], p, n, 1000 + seed);
+				if ((rc = qrt_discrepancy_edge_topo(p, n, s, ss, &v)))
+					die("edge", rc);
+				if (v < lo)
+					lo = v;
+			}
+			if (lo < best)
+				best = lo;
+			printf(" %.6f |", lo);
+			fflush(stdout);
+		}
+		if (!make(P_OPTIMIZED, p, n, 0)) {
+			printf(" - | - |\n");
+			continue;
+		}
+		if ((rc = qrt_discrepancy_edge_topo(p, n, s, ss, &opt)))
+			die("edge", rc);
+		printf(" %.6f | %.1f%% |\n", opt, 100 * (1 - opt / best));
+	}
+}
+
 struct stat3 {
 	double sum[3], sq[3];
 	unsigned cnt;
@@ -134,7 +196,10 @@ int main(int argc, char **argv)
 	size_t maxn = argc > 1 ? (size_t)atol(argv[1]) : 4096;
 	static struct stat3 st[NPAT][NSIZES];
 	double *p = malloc(2 * 4096 * sizeof *p);
-	size_t ss = qrt_discrepancy_star2d_scratch_size(4096);
+	size_t ss = qrt_discrepancy_star2d_scratch_size(4096) >
+			    qrt_discrepancy_edge_topo_scratch_size(4096)
+		    ? qrt_discrepancy_star2d_scratch_size(4096)
+		    : qrt_discrepancy_edge_topo_scratch_size(4096);
 	void *s = malloc(ss);
 	unsigned si, k, m;
 	const char *mname[3] = { "star", "edge", "L2-star" };
@@ -152,7 +217,7 @@ int main(int argc, char **argv)
 					break;
 				if ((rc = qrt_discrepancy_star2d(p, n, s, ss, &v[0])))
 					die("star", rc);
-				if ((rc = qrt_discrepancy_edge(p, n, s, ss, &v[1])))
+				if ((rc = qrt_discrepancy_edge_topo(p, n, s, ss, &v[1])))
 					die("edge", rc);
 				if ((rc = qrt_discrepancy_l2(QRT_L2_STAR, p, n, 2, &v[2], NULL)))
 					die("l2star", rc);
@@ -168,7 +233,7 @@ int main(int argc, char **argv)
 	printf("Made by `make compare` (examples/discrepancy-compare). Random patterns: "
 	       "mean ± standard deviation over 10 seeds (N <= 256), 5 (N = 1024), "
 	       "3 (N = 4096); the others are deterministic. Optimized tables exist "
-	       "for N = 4, 8, 16, 64, 256 only.\n");
+	       "for N = 4, 8, 16, 64, 256, 1024, 4096 (`make optimized-tables`).\n");
 	for (m = 0; m < 3; m++) {
 		printf("\n### %s discrepancy\n\n| pattern |", mname[m]);
 		for (si = 0; si < NSIZES && sizes[si] <= maxn; si++)
@@ -197,6 +262,7 @@ int main(int argc, char **argv)
 			printf("\n");
 		}
 	}
+	margins(p, s, ss, maxn);
 	free(p);
 	free(s);
 	return 0;

@@ -1,14 +1,29 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * optimize-patterns: regenerates lib/sampling/optimized_tables.c with qrt_optimize()
- * and measures what accuracy costs in optimizer time.
+ * optimize-patterns: regenerates lib/sampling/optimized_tables.c and
+ * measures what the optimized patterns cost and win.
  *
- *   optimize-patterns tables OUT.c [SCALE]   patterns for N = 4, 8, 16, 64, 256
- *   optimize-patterns cost [SECONDS] [SEEDS] discrepancy reached vs time, N = 16
+ *   optimize-patterns tables OUT.c [SCALE]
+ *       patterns for N = 4, 8, 16, 64, 256, 1024, 4096: qrt_optimize_local
+ *       with restarts from the best of several Owen-scrambled Sobol',
+ *       PMJ02 and CMJ sets (and, for N <= 16, Nelder-Mead from a jittered
+ *       start too); the lower edge discrepancy ships. SCALE multiplies the
+ *       time budgets. A markdown summary goes to stdout.
+ *   optimize-patterns cost DATA [SCALE]
+ *       edge discrepancy reached against optimizer time for N = 256, 1024,
+ *       4096 (one run each from the tables' start), as a markdown table on
+ *       stdout and gnuplot data in DATA (seconds, discrepancy, and its
+ *       ratio to the best of the other patterns: 100 seeds each of
+ *       Sobol'-Owen, PMJ02, CMJ and jittered, and Hammersley), which the
+ *       make target plots.
+ *   optimize-patterns baseline N [SEEDS]
+ *       the best and mean edge discrepancy over SEEDS seeds (default 100)
+ *       of Sobol'-Owen, PMJ02, CMJ and jittered sets, and Hammersley's.
  *
- * Tables print a markdown summary on stdout. SCALE multiplies the time
- * budgets (10, 20, 60, 180, 300 s).
+ * Budgets are CPU seconds of this process (CLOCK_PROCESS_CPUTIME_ID): on a
+ * machine shared with other jobs they say how much work went in.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,95 +32,305 @@
 #include "qrt/qrt.h"
 #include "qrt/discrepancy.h"
 #include "qrt/optimize.h"
+#include "qrt/patterns.h"
+#include "qrt/sequences.h"
 
-static double mono(void *ctx)
+static double cpu_seconds(void *ctx)
 {
 	struct timespec ts;
 	(void)ctx;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
 	return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
-/* A jittered r x c start (r the largest divisor of n up to sqrt n). */
-static void jittered(double *p, size_t n, uint64_t seed)
+static void die(const char *what, int rc)
 {
-	qrt_mwc g;
-	size_t r = 1, c, i;
-	for (i = 1; i * i <= n; i++)
-		if (n % i == 0)
-			r = i;
-	c = n / r;
-	qrt_mwc_seed64(&g, seed ^ 0x5eed);
-	for (i = 0; i < n; i++) {
-		p[2 * i] = ((double)(i % c) + qrt_mwc_double(&g)) / (double)c;
-		p[2 * i + 1] = ((double)(i / c) + qrt_mwc_double(&g)) / (double)r;
-	}
+	fprintf(stderr, "optimize-patterns: %s: %s\n", what, qrt_strerror(rc));
+	exit(1);
 }
 
-static double measure(const double *p, size_t n, int edge)
+static void *xmalloc(size_t n)
 {
-	size_t ss = edge ? qrt_discrepancy_edge_scratch_size(n)
-			 : qrt_discrepancy_star2d_scratch_size(n);
-	void *s = malloc(ss);
-	double v = -1;
-	int rc = edge ? qrt_discrepancy_edge(p, n, s, ss, &v)
-		      : qrt_discrepancy_star2d(p, n, s, ss, &v);
-	free(s);
-	if (rc) {
-		fprintf(stderr, "measure: %s\n", qrt_strerror(rc));
+	void *p = malloc(n);
+	if (!p) {
+		fprintf(stderr, "optimize-patterns: out of memory (%zu bytes)\n", n);
 		exit(1);
 	}
+	return p;
+}
+
+static double edge(const double *p, size_t n)
+{
+	size_t ss = qrt_discrepancy_edge_topo_scratch_size(n);
+	void *s = xmalloc(ss);
+	double v = -1;
+	int rc = qrt_discrepancy_edge_topo(p, n, s, ss, &v);
+	free(s);
+	if (rc)
+		die("edge", rc);
 	return v;
 }
 
-static int optimize(size_t n, double seconds, uint64_t seed, double *pts,
-		    struct qrt_opt_status *st,
-		    void (*progress)(void *, const struct qrt_opt_status *), void *pctx)
+static double star(const double *p, size_t n)
 {
-	struct qrt_opt_params p;
-	double *start = malloc(2 * n * sizeof *start);
-	size_t ss = qrt_optimize_scratch_size(n, QRT_OPT_EDGE);
-	void *s = malloc(ss);
+	size_t ss = qrt_discrepancy_star2d_scratch_size(n);
+	void *s = xmalloc(ss);
+	double v = -1;
+	int rc = qrt_discrepancy_star2d(p, n, s, ss, &v);
+	free(s);
+	if (rc)
+		die("star", rc);
+	return v;
+}
+
+/* ---- the patterns the optimized ones start from and are compared with ---- */
+
+enum kind { K_SOBOL, K_PMJ02, K_CMJ, K_JITTER, K_HAMMERSLEY, NKIND };
+static const char *kname[NKIND] = { "Sobol'-Owen", "PMJ02", "CMJ", "jittered", "Hammersley" };
+
+static void grid_of(size_t n, uint32_t *nx, uint32_t *ny)
+{
+	uint32_t a = (uint32_t)sqrt((double)n);
+	while (a > 1 && n % a)
+		a--;
+	*nx = a;
+	*ny = (uint32_t)(n / a);
+}
+
+static void make(enum kind k, double *p, size_t n, uint64_t seed)
+{
+	uint32_t nx, ny;
+	size_t i;
+	int rc = 0;
+	grid_of(n, &nx, &ny);
+	switch (k) {
+	case K_SOBOL:
+		for (i = 0; i < 2 * n; i++)
+			p[i] = qrt_sobol(i / 2, (unsigned)(i % 2), QRT_SCRAMBLE_OWEN, seed);
+		break;
+	case K_PMJ02: {
+		size_t ss = qrt_pmj02_scratch_size(n);
+		void *s = xmalloc(ss);
+		rc = qrt_pmj02(p, n, seed, s, ss);
+		free(s);
+		break;
+	}
+	case K_CMJ:
+		rc = qrt_pattern_cmj(p, nx, ny, seed);
+		break;
+	case K_JITTER:
+		rc = qrt_pattern_jitter(p, nx, ny, seed);
+		break;
+	default:
+		for (i = 0; i < n && !rc; i++)
+			rc = qrt_hammersley(i, n, 2, QRT_SCRAMBLE_NONE, 0, p + 2 * i);
+		break;
+	}
+	if (rc)
+		die(kname[k], rc);
+}
+
+/* The best of `seeds` seeds (1000, 1001, ...) of kind k: into p, seed and
+ * value out. */
+static double best_of(enum kind k, size_t n, unsigned seeds, double *p, uint64_t *seed,
+		      double *mean)
+{
+	double *q = xmalloc(2 * n * sizeof *q), best = HUGE_VAL, sum = 0;
+	unsigned s, ns = k == K_HAMMERSLEY ? 1 : seeds;
+	for (s = 0; s < ns; s++) {
+		double v;
+		make(k, q, n, 1000 + s);
+		v = edge(q, n);
+		sum += v;
+		if (v < best) {
+			best = v;
+			*seed = 1000 + s;
+			memcpy(p, q, 2 * n * sizeof *q);
+		}
+	}
+	free(q);
+	if (mean)
+		*mean = sum / ns;
+	return best;
+}
+
+/* ---- one optimization run ---------------------------------------------------- */
+
+#define NCHK 12
+static const double chk[NCHK] = { 0.1, 0.3, 1, 3, 10, 30, 60, 100, 300, 600, 1000, 3000 };
+
+struct trace {
+	double at[NCHK]; /* best at each checkpoint */
+	FILE *data;      /* (seconds, best, ratio) lines */
+	double last;
+};
+
+static void local(const double *start, size_t n, double seconds, uint64_t seed, double *out,
+		  struct qrt_opt_local_status *st)
+{
+	struct qrt_opt_local_params p;
+	size_t ss = qrt_optimize_local_scratch_size(n, 0);
+	void *s = xmalloc(ss);
 	int rc;
 	memset(&p, 0, sizeof p);
-	jittered(start, n, seed);
+	p.n = n;
+	p.start = start;
+	p.max_seconds = seconds;
+	p.clock = cpu_seconds;
+	p.seed = seed;
+	p.step = 0.5;
+	rc = qrt_optimize_local(&p, out, s, ss, st);
+	free(s);
+	if (rc)
+		die("qrt_optimize_local", rc);
+}
+
+static void nelder_mead(size_t n, double seconds, uint64_t seed, double *out,
+			struct qrt_opt_status *st)
+{
+	struct qrt_opt_params p;
+	double *start = xmalloc(2 * n * sizeof *start);
+	size_t ss = qrt_optimize_scratch_size(n, QRT_OPT_EDGE);
+	void *s = xmalloc(ss);
+	int rc;
+	make(K_JITTER, start, n, seed);
+	memset(&p, 0, sizeof p);
 	p.n = n;
 	p.metric = QRT_OPT_EDGE;
 	p.max_seconds = seconds;
-	p.clock = mono;
+	p.clock = cpu_seconds;
 	p.seed = seed;
 	p.start = start;
-	p.progress = progress;
-	p.progress_ctx = pctx;
-	rc = qrt_optimize(&p, pts, s, ss, st);
+	rc = qrt_optimize(&p, out, s, ss, st);
 	free(s);
 	free(start);
-	return rc;
+	if (rc)
+		die("qrt_optimize", rc);
 }
 
-#define NT 5
+/* ---- tables ----------------------------------------------------------------------- */
 
-static int tables(const char *out, double scale)
+#define NT 7
+static const size_t sizes[NT] = { 4, 8, 16, 64, 256, 1024, 4096 };
+/* seconds per restart, restarts, Nelder-Mead seconds (0: none) */
+static const double secs[NT] = { 5, 10, 20, 60, 120, 300, 1200 };
+static const unsigned restarts[NT] = { 3, 3, 3, 2, 2, 2, 2 };
+static const double nm_secs[NT] = { 10, 20, 60, 0, 0, 0, 0 };
+
+static unsigned start_seeds(size_t n)
 {
-	static const size_t sizes[] = { 4, 8, 16, 64, 256 };
-	static const double secs[] = { 10, 20, 60, 180, 300 };
-	struct qrt_opt_status st[NT];
-	double *pts[NT], edge[NT], star[NT], l2[NT];
-	uint64_t seed = 1;
+	return n <= 1024 ? 16 : 8;
+}
+
+struct result {
+	double *pts;
+	double edge, star, l2, seconds, start_value;
+	uint64_t evals, seed, kept, sweeps;
+	const char *method, *start;
+	uint64_t start_seed;
+};
+
+/* The starts, best first: the best of several seeds of each of Sobol'-Owen,
+ * PMJ02 and CMJ. */
+static void starts(size_t n, double *p[3], double v[3], uint64_t s[3], enum kind k[3])
+{
+	enum kind order[3] = { K_SOBOL, K_PMJ02, K_CMJ };
+	int i, j;
+	for (i = 0; i < 3; i++) {
+		k[i] = order[i];
+		v[i] = best_of(order[i], n, start_seeds(n), p[i], &s[i], NULL);
+	}
+	for (i = 0; i < 3; i++) /* sort by value */
+		for (j = i + 1; j < 3; j++)
+			if (v[j] < v[i]) {
+				double tv = v[i], *tp = p[i];
+				uint64_t ts = s[i];
+				enum kind tk = k[i];
+				v[i] = v[j];
+				p[i] = p[j];
+				s[i] = s[j];
+				k[i] = k[j];
+				v[j] = tv;
+				p[j] = tp;
+				s[j] = ts;
+				k[j] = tk;
+			}
+}
+
+static void optimize_size(int t, double scale, struct result *r)
+{
+	size_t n = sizes[t];
+	double *sp[3], sv[3], *out = xmalloc(2 * n * sizeof *out);
+	uint64_t ss[3];
+	enum kind sk[3];
+	unsigned k;
+	for (k = 0; k < 3; k++)
+		sp[k] = xmalloc(2 * n * sizeof *sp[k]);
+	starts(n, sp, sv, ss, sk);
+	r->pts = xmalloc(2 * n * sizeof *r->pts);
+	r->edge = HUGE_VAL;
+	r->seconds = 0;
+	for (k = 0; k < restarts[t]; k++) {
+		struct qrt_opt_local_status st;
+		unsigned from = k % 3;
+		local(sp[from], n, secs[t] * scale, k + 1, out, &st);
+		r->seconds += st.seconds;
+		fprintf(stderr, "N=%zu restart %u from %s seed %llu (%.6f): %.6f after %.0f s, "
+				"%llu moves, %llu kept, %llu sweeps\n",
+			n, k, kname[sk[from]], (unsigned long long)ss[from], sv[from], st.best,
+			st.seconds, (unsigned long long)st.moves, (unsigned long long)st.accepted,
+			(unsigned long long)st.sweeps);
+		if (st.best < r->edge) {
+			r->edge = st.best;
+			memcpy(r->pts, out, 2 * n * sizeof *out);
+			r->evals = st.moves;
+			r->kept = st.accepted;
+			r->sweeps = st.sweeps;
+			r->seed = k + 1;
+			r->method = "local moves";
+			r->start = kname[sk[from]];
+			r->start_seed = ss[from];
+			r->start_value = sv[from];
+		}
+	}
+	if (nm_secs[t] > 0) {
+		struct qrt_opt_status st;
+		nelder_mead(n, nm_secs[t] * scale, 1, out, &st);
+		r->seconds += st.seconds;
+		fprintf(stderr, "N=%zu Nelder-Mead: %.6f after %.0f s\n", n, st.best, st.seconds);
+		if (st.best < r->edge) {
+			r->edge = st.best;
+			memcpy(r->pts, out, 2 * n * sizeof *out);
+			r->evals = st.evals;
+			r->kept = st.restarts;
+			r->sweeps = 0;
+			r->seed = 1;
+			r->method = "Nelder-Mead";
+			r->start = kname[K_JITTER];
+			r->start_seed = 1;
+			make(K_JITTER, out, n, 1);
+			r->start_value = edge(out, n);
+		}
+	}
+	/* what ships is measured again by the library's own code */
+	r->edge = edge(r->pts, n);
+	r->star = star(r->pts, n);
+	qrt_discrepancy_l2(QRT_L2_STAR, r->pts, n, 2, &r->l2, NULL);
+	for (k = 0; k < 3; k++)
+		free(sp[k]);
+	free(out);
+}
+
+static int tables(const char *path, double scale)
+{
+	static struct result r[NT];
 	size_t k, i;
 	FILE *f;
-	for (k = 0; k < NT; k++) {
-		pts[k] = malloc(2 * sizes[k] * sizeof(double));
-		if (optimize(sizes[k], secs[k] * scale, seed, pts[k], &st[k], NULL, NULL))
-			return 1;
-		edge[k] = measure(pts[k], sizes[k], 1);
-		star[k] = measure(pts[k], sizes[k], 0);
-		qrt_discrepancy_l2(QRT_L2_STAR, pts[k], sizes[k], 2, &l2[k], NULL);
-		fprintf(stderr, "N=%zu edge %.6f after %.1f s\n", sizes[k], edge[k], st[k].seconds);
-	}
-	f = fopen(out, "w");
+	for (k = 0; k < NT; k++)
+		optimize_size((int)k, scale, &r[k]);
+	f = fopen(path, "w");
 	if (!f) {
-		perror(out);
+		perror(path);
 		return 1;
 	}
 	fprintf(f, "/* SPDX-License-Identifier: MIT */\n"
@@ -115,15 +340,15 @@ static int tables(const char *out, double scale)
 	for (k = 0; k < NT; k++) {
 		fprintf(f, "static const double pts%zu[%zu] = {\n", sizes[k], 2 * sizes[k]);
 		for (i = 0; i < sizes[k]; i++)
-			fprintf(f, "\t%.17g, %.17g,\n", pts[k][2 * i], pts[k][2 * i + 1]);
+			fprintf(f, "\t%.17g, %.17g,\n", r[k].pts[2 * i], r[k].pts[2 * i + 1]);
 		fprintf(f, "};\n\n");
 	}
 	fprintf(f, "static const struct {\n\tconst double *pts;\n\tstruct qrt_optimized_info info;\n"
 		   "} table[] = {\n");
 	for (k = 0; k < NT; k++)
 		fprintf(f, "\t{ pts%zu, { %zu, %.17g, %.17g, %.1f, %llu, %llu } },\n", sizes[k],
-			sizes[k], edge[k], star[k], st[k].seconds,
-			(unsigned long long)st[k].evals, (unsigned long long)seed);
+			sizes[k], r[k].edge, r[k].star, r[k].seconds, (unsigned long long)r[k].evals,
+			(unsigned long long)r[k].seed);
 	fprintf(f, "};\n\n"
 		   "#define NTABLES (sizeof table / sizeof table[0])\n\n"
 		   "int qrt_optimized_pattern(size_t n, const double **pts,\n"
@@ -143,73 +368,151 @@ static int tables(const char *out, double scale)
 		   "\treturn NTABLES;\n}\n");
 	if (fclose(f))
 		return 1;
-	printf("| N | edge | star | L2-star | optimizer time (s) | evaluations | restarts |\n"
-	       "|---|---|---|---|---|---|---|\n");
+	printf("| N | edge | star | L2-star | method | start (edge) | optimizer CPU time (s) | "
+	       "moves or evaluations | kept moves | exact sweeps |\n"
+	       "|---|---|---|---|---|---|---|---|---|---|\n");
 	for (k = 0; k < NT; k++)
-		printf("| %zu | %.6f | %.6f | %.6f | %.1f | %llu | %u |\n", sizes[k], edge[k],
-		       star[k], l2[k], st[k].seconds, (unsigned long long)st[k].evals,
-		       st[k].restarts);
+		printf("| %zu | %.6f | %.6f | %.6f | %s | %s seed %llu (%.6f) | %.0f | %llu | %llu | "
+		       "%llu |\n",
+		       sizes[k], r[k].edge, r[k].star, r[k].l2, r[k].method, r[k].start,
+		       (unsigned long long)r[k].start_seed, r[k].start_value, r[k].seconds,
+		       (unsigned long long)r[k].evals, (unsigned long long)r[k].kept,
+		       (unsigned long long)r[k].sweeps);
 	return 0;
 }
 
-/* ---- cost: best edge discrepancy at checkpoints of one long run ---- */
-#define NCHK 8
-static const double chk[NCHK] = { 0.01, 0.03, 0.1, 0.3, 1, 3, 10, 30 };
+/* ---- cost: discrepancy reached against time ---------------------------------------- */
 
-struct trace {
-	double at[NCHK];
-	uint64_t ev[NCHK];
-};
-
-static void record(void *ctx, const struct qrt_opt_status *st)
+static double best_other(size_t n, const char **which)
 {
-	struct trace *t = ctx;
+	double *p = xmalloc(2 * n * sizeof *p), best = HUGE_VAL;
 	int k;
-	for (k = 0; k < NCHK; k++)
-		if (st->seconds <= chk[k] && st->best < t->at[k]) {
-			t->at[k] = st->best;
-			t->ev[k] = st->evals;
+	for (k = 0; k < NKIND; k++) {
+		uint64_t seed;
+		double v = best_of((enum kind)k, n, 100, p, &seed, NULL);
+		if (v < best) {
+			best = v;
+			*which = kname[k];
 		}
+	}
+	free(p);
+	return best;
 }
 
-static int cost(double seconds, int seeds)
+struct trace_ratio {
+	struct trace tr;
+	double ref;
+};
+
+static void record_ratio(void *ctx, const struct qrt_opt_local_status *st)
 {
-	size_t n = 16;
-	double *pts = malloc(2 * n * sizeof *pts), start[32];
-	struct trace tr[16];
-	int s, k;
-	jittered(start, n, 1);
-	printf("| optimizer time (s) | evaluations (mean) | edge discrepancy reached (mean of %d) | min | max |\n"
-	       "|---|---|---|---|---|\n", seeds);
-	for (s = 0; s < seeds && s < 16; s++) {
-		struct qrt_opt_status st;
-		for (k = 0; k < NCHK; k++) {
-			tr[s].at[k] = 1e300;
-			tr[s].ev[k] = 0;
-		}
-		if (optimize(n, seconds, (uint64_t)s + 1, pts, &st, record, &tr[s]))
-			return 1;
-		/* a checkpoint with no improvement keeps the previous best */
-		for (k = 1; k < NCHK; k++)
-			if (tr[s].at[k] > tr[s].at[k - 1]) {
-				tr[s].at[k] = tr[s].at[k - 1];
-				tr[s].ev[k] = tr[s].ev[k - 1];
-			}
+	struct trace_ratio *t = ctx;
+	int k;
+	for (k = 0; k < NCHK; k++)
+		if (st->seconds <= chk[k] && st->best < t->tr.at[k])
+			t->tr.at[k] = st->best;
+	if (st->best < t->tr.last) {
+		fprintf(t->tr.data, "%.4f %.9f %.6f\n", st->seconds, st->best, st->best / t->ref);
+		t->tr.last = st->best;
 	}
-	for (k = 0; k < NCHK && chk[k] <= seconds; k++) {
-		double sum = 0, lo = 1e300, hi = 0, evs = 0;
-		for (s = 0; s < seeds && s < 16; s++) {
-			sum += tr[s].at[k];
-			evs += (double)tr[s].ev[k];
-			if (tr[s].at[k] < lo)
-				lo = tr[s].at[k];
-			if (tr[s].at[k] > hi)
-				hi = tr[s].at[k];
-		}
-		printf("| %g | %.0f | %.6f | %.6f | %.6f |\n", chk[k], evs / seeds, sum / seeds, lo, hi);
+}
+
+static int cost(const char *data, double scale)
+{
+	static const size_t cn[3] = { 256, 1024, 4096 };
+	static const double cs[3] = { 120, 300, 1200 };
+	struct trace_ratio tr[3];
+	double start_v[3];
+	const char *which[3];
+	FILE *f = fopen(data, "w");
+	int t, k;
+	if (!f) {
+		perror(data);
+		return 1;
 	}
-	printf("\n(jittered start: edge discrepancy %.6f)\n", measure(start, n, 1));
-	free(pts);
+	for (t = 0; t < 3; t++) {
+		size_t n = cn[t];
+		double *sp[3], sv[3], *out = xmalloc(2 * n * sizeof *out);
+		uint64_t ss[3];
+		enum kind sk[3];
+		struct qrt_opt_local_params p;
+		struct qrt_opt_local_status st;
+		size_t scr = qrt_optimize_local_scratch_size(n, 0);
+		void *s = xmalloc(scr);
+		int rc;
+		for (k = 0; k < 3; k++)
+			sp[k] = xmalloc(2 * n * sizeof *sp[k]);
+		tr[t].ref = best_other(n, &which[t]);
+		starts(n, sp, sv, ss, sk);
+		start_v[t] = sv[0];
+		for (k = 0; k < NCHK; k++)
+			tr[t].tr.at[k] = HUGE_VAL;
+		tr[t].tr.data = f;
+		tr[t].tr.last = sv[0];
+		fprintf(f, "# N = %zu from %s seed %llu; best other pattern %s %.9f\n", n,
+			kname[sk[0]], (unsigned long long)ss[0], which[t], tr[t].ref);
+		fprintf(f, "0.01 %.9f %.6f\n", sv[0], sv[0] / tr[t].ref);
+		memset(&p, 0, sizeof p);
+		p.n = n;
+		p.start = sp[0];
+		p.max_seconds = cs[t] * scale;
+		p.clock = cpu_seconds;
+		p.seed = 1;
+		p.step = 0.5;
+		p.progress = record_ratio;
+		p.progress_ctx = &tr[t];
+		if ((rc = qrt_optimize_local(&p, out, s, scr, &st)))
+			die("qrt_optimize_local", rc);
+		fprintf(f, "%.4f %.9f %.6f\n\n\n", st.seconds, st.best, st.best / tr[t].ref);
+		fprintf(stderr, "cost N=%zu: %.6f -> %.6f in %.0f s (best other %s %.6f)\n", n, sv[0],
+			st.best, st.seconds, which[t], tr[t].ref);
+		for (k = 1; k < NCHK; k++) /* a checkpoint with no gain keeps the best before */
+			if (tr[t].tr.at[k] > tr[t].tr.at[k - 1])
+				tr[t].tr.at[k] = tr[t].tr.at[k - 1];
+		for (k = 0; k < 3; k++)
+			free(sp[k]);
+		free(out);
+		free(s);
+	}
+	if (fclose(f))
+		return 1;
+	printf("| optimizer CPU time (s) | N = 256 | N = 1024 | N = 4096 |\n|---|---|---|---|\n");
+	printf("| best other pattern | %.6f (%s) | %.6f (%s) | %.6f (%s) |\n", tr[0].ref, which[0],
+	       tr[1].ref, which[1], tr[2].ref, which[2]);
+	printf("| 0 (start) | %.6f | %.6f | %.6f |\n", start_v[0], start_v[1], start_v[2]);
+	for (k = 0; k < NCHK; k++) {
+		if (chk[k] > cs[2] * scale)
+			break;
+		printf("| %g |", chk[k]);
+		for (t = 0; t < 3; t++) {
+			if (chk[k] > cs[t] * scale || tr[t].tr.at[k] == HUGE_VAL)
+				printf(" |");
+			else
+				printf(" %.6f (%+.1f%%) |", tr[t].tr.at[k],
+				       100 * (tr[t].tr.at[k] / tr[t].ref - 1));
+		}
+		printf("\n");
+	}
+	return 0;
+}
+
+/* ---- baseline ------------------------------------------------------------------------- */
+
+static int baseline(size_t n, unsigned seeds)
+{
+	double *p = xmalloc(2 * n * sizeof *p), mean;
+	int k;
+	printf("| N | pattern | best edge (over %u seeds) | mean | seed of the best |\n"
+	       "|---|---|---|---|---|\n",
+	       seeds);
+	for (k = 0; k < NKIND; k++) {
+		uint64_t seed = 0;
+		double b = best_of((enum kind)k, n, seeds, p, &seed, &mean);
+		printf("| %zu | %s | %.6f | %.6f | %llu |\n", n, kname[k], b, mean,
+		       (unsigned long long)seed);
+		fflush(stdout);
+	}
+	free(p);
 	return 0;
 }
 
@@ -217,8 +520,11 @@ int main(int argc, char **argv)
 {
 	if (argc >= 3 && !strcmp(argv[1], "tables"))
 		return tables(argv[2], argc > 3 ? atof(argv[3]) : 1.0);
-	if (argc >= 2 && !strcmp(argv[1], "cost"))
-		return cost(argc > 2 ? atof(argv[2]) : 30, argc > 3 ? atoi(argv[3]) : 3);
-	fprintf(stderr, "usage: optimize-patterns tables OUT.c [SCALE] | cost [SECONDS] [SEEDS]\n");
+	if (argc >= 3 && !strcmp(argv[1], "cost"))
+		return cost(argv[2], argc > 3 ? atof(argv[3]) : 1.0);
+	if (argc >= 3 && !strcmp(argv[1], "baseline"))
+		return baseline((size_t)atol(argv[2]), argc > 3 ? (unsigned)atoi(argv[3]) : 100);
+	fprintf(stderr, "usage: optimize-patterns tables OUT.c [SCALE] | cost DATA [SCALE] | "
+			"baseline N [SEEDS]\n");
 	return 2;
 }

@@ -16,6 +16,13 @@
  * Times are the process's CPU time (CLOCK_PROCESS_CPUTIME_ID), best of 3
  * for runs under 0.125 s: on a 2-core machine shared with other jobs the
  * wall clock measured the load (4x swings), CPU time much less so.
+ *
+ * Then, for the algorithms of issue 14 and the one they replace, the
+ * largest N that runs in 10 s is measured, not extrapolated: N grows by
+ * 2^(1/4) from a point well below until one run takes over 10 s
+ * (QRT_BENCH_10S=0 skips this part; QRT_BENCH_10S=T uses T seconds).
+ * The 3D star sweep is timed on uniform random points and on
+ * Owen-scrambled Sobol' points, where fewer slabs can be skipped.
  */
 #include <math.h>
 #include <stdio.h>
@@ -100,17 +107,34 @@ static double star2d_quadratic(const double *p, size_t n)
 }
 
 enum alg {
-	STAR1D, STAR2D_FAST, STAR2D_QUAD, STAR2D_BRUTE, EDGE_SWEEP, EDGE_BRUTE,
-	L2STAR, CENTERED, WRAP, MIXTURE, NALG
+	STAR1D, STAR2D_FAST, STAR2D_QUAD, STAR2D_BRUTE, STAR3D, STAR3D_SOBOL, STAR3D_BRUTE,
+	STAR_TA3, STAR_TA5, EDGE_TOPO, EDGE_SWEEP, EDGE_BRUTE, L2STAR, CENTERED, WRAP, MIXTURE,
+	NALG
 };
 static const char *names[NALG] = {
 	"star 1D (merge sort)", "star 2D fast (kinetic sweep)", "star 2D quadratic sweep (baseline)",
-	"star 2D brute (grid)", "edge sweep", "edge brute (pairs)",
-	"L2-star", "centered L2", "wrap-around L2", "mixture L2"
+	"star 2D brute (grid)", "star 3D slab sweep", "star 3D slab sweep, Sobol' points",
+	"star 3D brute (grid)", "star 3D threshold accepting (lower bound)",
+	"star 5D threshold accepting (lower bound)", "edge topological sweep",
+	"edge angular sweep", "edge brute (pairs)", "L2-star", "centered L2", "wrap-around L2",
+	"mixture L2"
 };
 static const char *order[NALG] = {
-	"N log N", "N log^2 N", "N^2", "N^3", "N^2 log N", "N^3", "N^2", "N^2", "N^2", "N^2"
+	"N log N", "N log^2 N", "N^2", "N^3", "N^2 log^2 N (at worst)", "N^2 log^2 N (at worst)",
+	"N^4", "N (2 x 3 x 20000 steps)", "N (2 x 3 x 20000 steps)", "N^2", "N^2 log N", "N^3",
+	"N^2", "N^2", "N^2", "N^2"
 };
+
+static double *sob; /* Owen-scrambled Sobol' points in 3D */
+
+static double star_ta(const double *p, size_t n, unsigned d)
+{
+	struct qrt_star_ta_params pa = { 20000, 3, 1 };
+	double v = 0;
+	qrt_discrepancy_star_ta(p, n, d, &pa, scratch, qrt_discrepancy_star_ta_scratch_size(n, d),
+				&v);
+	return v;
+}
 
 static double run(enum alg a, size_t n)
 {
@@ -128,6 +152,24 @@ static double run(enum alg a, size_t n)
 	case STAR2D_BRUTE:
 		qrt_discrepancy_star_brute(pts, n, 2, &v);
 		break;
+	case STAR3D:
+	case STAR3D_SOBOL:
+		qrt_discrepancy_star3d(a == STAR3D ? pts : sob, n, scratch,
+				       qrt_discrepancy_star3d_scratch_size(n), &v);
+		break;
+	case STAR3D_BRUTE:
+		qrt_discrepancy_star_brute(pts, n, 3, &v);
+		break;
+	case STAR_TA3:
+		v = star_ta(pts, n, 3);
+		break;
+	case STAR_TA5:
+		v = star_ta(pts, n, 5);
+		break;
+	case EDGE_TOPO:
+		qrt_discrepancy_edge_topo(pts, n, scratch, qrt_discrepancy_edge_topo_scratch_size(n),
+					  &v);
+		break;
 	case EDGE_SWEEP:
 		qrt_discrepancy_edge(pts, n, scratch, qrt_discrepancy_edge_scratch_size(n), &v);
 		break;
@@ -141,24 +183,59 @@ static double run(enum alg a, size_t n)
 	return v;
 }
 
+static double time_run(enum alg a, size_t n, double *v)
+{
+	double t0 = cpu_ns();
+	*v = run(a, n);
+	return (cpu_ns() - t0) * 1e-9;
+}
+
+/* The largest N measured to run within `limit` seconds: N grows by
+ * 2^(1/4) from `from` until a run takes longer. */
+static void ten_seconds(enum alg a, size_t from, double limit)
+{
+	size_t n = from, ok_n = 0;
+	double ok_t = 0, t = 0, v = 0;
+	for (;;) {
+		t = time_run(a, n, &v);
+		printf("| %s | 10 s search | %zu | %.3f | %.6g |\n", names[a], n, t, v);
+		fflush(stdout);
+		if (t > limit)
+			break;
+		ok_n = n;
+		ok_t = t;
+		n = (size_t)((double)n * 1.189207115 + 0.5);
+	}
+	printf("| %s | largest N in %.0f s (measured) | %zu | %.3f | next %zu took %.3f s |\n",
+	       names[a], limit, ok_n, ok_t, n, t);
+}
+
 int main(void)
 {
 	const size_t NMAX = (size_t)1 << 20;
-	const char *capenv = getenv("QRT_BENCH_CAP");
-	double cap = capenv ? atof(capenv) : 2.0;
+	const char *capenv = getenv("QRT_BENCH_CAP"), *tenenv = getenv("QRT_BENCH_10S");
+	double cap = capenv ? atof(capenv) : 2.0, ten = tenenv ? atof(tenenv) : 10.0;
 	qrt_mwc g;
-	size_t i;
+	size_t i, ss;
 	int a;
 	pts = malloc(2 * NMAX * sizeof *pts);
-	scratch = malloc(qrt_discrepancy_star2d_scratch_size(NMAX));
+	sob = malloc(3 * (NMAX / 4) * sizeof *sob);
+	ss = qrt_discrepancy_star2d_scratch_size(NMAX);
+	if (qrt_discrepancy_edge_topo_scratch_size(NMAX / 4) > ss)
+		ss = qrt_discrepancy_edge_topo_scratch_size(NMAX / 4);
+	if (qrt_discrepancy_star3d_scratch_size(NMAX / 4) > ss)
+		ss = qrt_discrepancy_star3d_scratch_size(NMAX / 4);
+	scratch = malloc(ss);
 	ix = malloc(NMAX * sizeof *ix);
 	yr = malloc(NMAX * sizeof *yr);
 	cnt = malloc((2 * NMAX + 2) * sizeof *cnt);
-	if (!pts || !scratch || !ix || !yr || !cnt)
+	if (!pts || !scratch || !ix || !yr || !cnt || !sob)
 		return 1;
 	qrt_mwc_seed64(&g, 2026);
 	for (i = 0; i < 2 * NMAX; i++)
 		pts[i] = qrt_mwc_double(&g);
+	for (i = 0; i < 3 * (NMAX / 4); i++)
+		sob[i] = qrt_sobol(i / 3, (unsigned)(i % 3), QRT_SCRAMBLE_OWEN, 2026);
 	printf("# discrepancy CPU time (s) vs N, uniform random points, best of 3 below 0.125 s\n");
 	printf("# cap per run %.1f s (QRT_BENCH_CAP)\n\n", cap);
 	printf("| algorithm | order | N | time (s) | value |\n|---|---|---|---|---|\n");
@@ -167,7 +244,9 @@ int main(void)
 		double slope = 0;
 		size_t n, last_n = 0;
 		int k = 0, m = 0;
-		for (n = 64; n <= NMAX; n *= 2) {
+		/* the 3D and edge algorithms have points up to NMAX / 4 */
+		size_t top = a >= STAR3D && a <= EDGE_BRUTE ? NMAX / 4 : NMAX;
+		for (n = 64; n <= top; n *= 2) {
 			double v = 0;
 			int reps = t < 0.125 ? 3 : 1;
 			int r;
@@ -205,7 +284,16 @@ int main(void)
 		printf("| %s | fit | exponent %.2f | | N at 10 s ~ %.3g |\n", names[a], slope,
 		       slope > 0 ? (double)last_n * pow(10.0 / t, 1.0 / slope) : 0.0);
 	}
+	if (ten > 0) {
+		printf("\n| algorithm | search | N | time (s) | value |\n|---|---|---|---|---|\n");
+		ten_seconds(EDGE_TOPO, 8192, ten);
+		ten_seconds(EDGE_SWEEP, 2048, ten);
+		ten_seconds(STAR3D, 4096, ten);
+		ten_seconds(STAR3D_SOBOL, 2048, ten);
+		ten_seconds(STAR2D_FAST, 1 << 19, ten);
+	}
 	free(pts);
+	free(sob);
 	free(scratch);
 	free(ix);
 	free(yr);

@@ -75,6 +75,23 @@ expect 2 '--metric wants edge or star' $QRT optimize -n 4 --metric area
 $QRT optimize -n 4 --metric star --evals 300 > "$T/o3" 2>/dev/null || bad "optimize star"
 [ "$(grep -vc '^#' "$T/o3")" = 4 ] || bad "optimize star output"
 
+# optimize --method local: deterministic with --evals, and truthful
+$QRT optimize -n 40 --method local --evals 3000 --seed 4 --out "$T/l1" 2>/dev/null || bad "local"
+$QRT optimize -n 40 --method local --evals 3000 --seed 4 --out "$T/l2" 2>/dev/null || bad "local"
+cmp -s "$T/l1" "$T/l2" || bad "optimize --method local --evals not deterministic"
+claimed=$(head -1 "$T/l1" | sed 's/.*edge discrepancy \([0-9.e-]*\) after.*/\1/')
+actual=$($QRT discrepancy edge "$T/l1")
+[ "$claimed" = "$actual" ] || bad "optimize local claims $claimed, the file measures $actual"
+$QRT optimize -n 40 --method local --evals 3000 --seed 4 --start "$T/l1" --out "$T/l3" \
+	2>/dev/null || bad "local from --start"
+again=$(head -1 "$T/l3" | sed 's/.*edge discrepancy \([0-9.e-]*\) after.*/\1/')
+awk -v a="$again" -v c="$claimed" 'BEGIN { exit !(a <= c + 1e-6) }' || \
+	bad "local from its own result got worse: $again > $claimed"
+expect 2 'simplex or local' $QRT optimize -n 8 --method annealing
+expect 2 'edge discrepancy only' $QRT optimize -n 8 --method local --metric star
+expect 2 'step wants a number' $QRT optimize -n 8 --method local --step 0
+expect 2 'wants 2 .. ' $QRT optimize -n 1 --method local
+
 # the shipped tables through `qrt sample optimized`
 $QRT sample optimized -n 16 > "$T/s16" || bad "sample optimized -n 16"
 [ "$(wc -l < "$T/s16")" = 16 ] || bad "sample optimized -n 16: not 16 lines"
