@@ -12,10 +12,11 @@ struct points {
 	unsigned d; /* coordinates per line, from the first point line */
 };
 
-/* Reads FILE ("-" or NULL: stdin). Blank lines and lines starting with '#'
- * are skipped. A non-numeric token, a ragged line, a NaN or a coordinate
- * outside [0,1], or no points at all is reported on stderr naming the line;
- * returns -1 then, 0 on success. */
+/* Reads FILE ("-" or NULL: stdin). A line ends at LF, CR or CR LF. Blank
+ * lines and lines starting with '#' are skipped. A non-numeric token, a
+ * ragged line, a NaN or a coordinate outside [0,1], a NUL byte, or no points
+ * at all is reported on stderr naming the line; returns -1 then, 0 on
+ * success. */
 int points_read(const char *file, struct points *p);
 void points_free(struct points *p);
 
