@@ -42,9 +42,9 @@ static int brute_guard(int edge, size_t n, unsigned d, int force)
 	double steps = brute_steps(edge, n, d);
 	if (force || steps <= BRUTE_MAX_STEPS)
 		return 0;
-	return cli_usage_error("%s: the brute force on %zu points in %u-D takes about %.2g steps "
+	return cli_usage_error("%s: the brute force on %llu points in %u-D takes about %.2g steps "
 			       "(%s), above the limit of %.0g; --force runs it anyway",
-			       edge ? "edge" : "star", n, d, steps,
+			       edge ? "edge" : "star", (unsigned long long)n, d, steps,
 			       edge ? "n^3" : "(n+1)^d n d", BRUTE_MAX_STEPS);
 }
 
