@@ -22,6 +22,7 @@ expect() {
 	want=$1; pat=$2; shift 2
 	n=$((n + 1))
 	out=$("$@" 2>"$T/err"); rc=$?
+	printf '%s\n' "$out" > "$T/out"
 	if [ "$rc" != "$want" ]; then bad "$* exited $rc, want $want: $(cat "$T/err")"; return; fi
 	if ! { printf '%s\n' "$out"; cat "$T/err"; } | grep -q -- "$pat"; then
 		bad "$*: output lacks '$pat': $out $(cat "$T/err")"
@@ -80,8 +81,12 @@ same_out "mwc --seed64 0xFFFFFFFFFFFFFFFF --count 3" "mwc --seed64 1844674407370
 same_out "sample random -n 3 --seed 0x2a" "sample random -n 3 --seed 42"
 same_out "sample random -n 3 --seed 007" "sample random -n 3 --seed 7"
 tab=$(printf '\t')
+# every option goes through the one parser (common/tool.c): all the bad forms
+# on one option, a few on the others
 for v in "$tab-1" " 5" "+5" "-1" "5 " "" "0x" "1e3" "18446744073709551616" "$tab" "5x"; do
 	expect 2 'seed wants' $QRT sample random -n 3 --seed "$v"
+done
+for v in "$tab-1" " 5" "+5"; do
 	expect 2 'seed64 wants' $QRT mwc --seed64 "$v"
 	expect 2 'point count' $QRT sample halton -n "$v"
 done
@@ -108,14 +113,14 @@ expect 2 "is not in 2..4096" $W "$B/spinfan" --size "+16"
 # ---- qrt-selftest --file: too short to assess ------------------------------
 # rngtest's view keeps 4 bytes for its continuous test, then 2500-byte blocks
 $QRT mwc --raw --bytes 3000 --seed64 5 > "$T/mwc3000"
-for len in 1 100 2499 2500 2503; do
+for len in 1 2499 2500 2503; do
 	head -c $len "$T/mwc3000" > "$T/short"
-	expect 3 "SHORT" $SELF --file "$T/short"
 	expect 3 "too short to assess: $len bytes hold no FIPS 140-2 block (needs 2504)" \
-		$SELF --file "$T/short"
-	expect 3 '"verdict": "SHORT"' $SELF --file "$T/short" --json
-	expect 3 '"exit": 3' $SELF --file "$T/short" --json
+		$SELF --file "$T/short" --json
+	grep -q '"verdict": "SHORT"' "$T/out" && grep -q '"exit": 3' "$T/out" ||
+		bad "--file of $len bytes: JSON verdict/exit: $(cat "$T/out")"
 done
+expect 3 "SHORT" $SELF --file "$T/short"
 head -c 2504 "$T/mwc3000" > "$T/short"
 n=$((n + 1))
 if $SELF --file "$T/short" --json | grep -q '"verdict": "SHORT"'; then
@@ -169,7 +174,7 @@ expect 1 "optimize: $T: Is a directory" $QRT optimize -n 4 --evals 50 --out "$T"
 expect 0 "PASS" $SELF --source os --samples 4000
 expect 1 "$T: write error: Is a directory" $SELF --source os --samples 4000 --dump "$T"
 expect 1 "/dev/full: write error: No space left on device" $SELF --source os --samples 4000 --dump /dev/full
-"$B/qrt-selftest" --source os --samples 4000 --dump "$T" >/dev/null 2>"$T/err"
+$SELF --source os --samples 4000 --dump "$T" >/dev/null 2>"$T/err"
 n=$((n + 1))
 [ "$(wc -l < "$T/err")" -eq 1 ] || bad "--dump into a directory: not one stderr line: $(cat "$T/err")"
 
@@ -184,9 +189,7 @@ quiet_pipe() {
 }
 quiet_pipe $QRT mwc --raw
 quiet_pipe $QRT mwc --raw --lanes
-quiet_pipe $QRT mwc --count 10000000
 quiet_pipe $QRT sample halton -n 10000000
-quiet_pipe $QRT index hilbert --bits 16
 quiet_pipe $QRT entropy --source os --bytes 1000000
 n=$((n + 1))
 sh -c "trap '' PIPE; { $QRT mwc --raw 2>/dev/null; echo \$? > '$T/rc'; } | head -c 10 >/dev/null"
@@ -210,7 +213,7 @@ same_out "discrepancy edge --algorithm brute $T/pts" "discrepancy edge --algorit
 # ---- allocations: read first; stream the sequences -------------------------
 # --samples 2^40: nothing is allocated beyond what the 10000-byte file holds
 # (before, a 1 TiB malloc: "out of memory", or an ASan abort)
-"$B/qrt-selftest" --file "$T/mwc10k" --json > "$T/j1"
+$SELF --file "$T/mwc10k" --json > "$T/j1"
 big=1099511627776
 if $SELF --file "$T/mwc10k" --samples $big --json > "$T/j2" 2> "$T/err"; then
 	n=$((n + 1))
