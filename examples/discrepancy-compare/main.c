@@ -13,6 +13,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "common/tool.h"
 #include "qrt/qrt.h"
 #include "qrt/discrepancy.h"
 #include "qrt/optimized.h"
@@ -131,7 +132,7 @@ struct stat3 {
 
 int main(int argc, char **argv)
 {
-	size_t maxn = argc > 1 ? (size_t)atol(argv[1]) : 4096;
+	uint64_t maxn = 4096;
 	static struct stat3 st[NPAT][NSIZES];
 	double *p = malloc(2 * 4096 * sizeof *p);
 	size_t ss = qrt_discrepancy_star2d_scratch_size(4096);
@@ -139,6 +140,11 @@ int main(int argc, char **argv)
 	unsigned si, k, m;
 	const char *mname[3] = { "star", "edge", "L2-star" };
 	time_t t0 = time(NULL);
+	tool_begin("discrepancy-compare");
+	if (argc > 1 && tool_parse_u64(argv[1], TOOL_DEC, &maxn)) {
+		fprintf(stderr, "usage: discrepancy-compare [MAX_N] (decimal)\n");
+		return 2;
+	}
 	if (!p || !s)
 		return 1;
 	for (si = 0; si < NSIZES && sizes[si] <= maxn; si++) {

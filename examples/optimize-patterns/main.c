@@ -14,6 +14,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "common/tool.h"
 #include "qrt/qrt.h"
 #include "qrt/discrepancy.h"
 #include "qrt/optimize.h"
@@ -215,10 +216,16 @@ static int cost(double seconds, int seeds)
 
 int main(int argc, char **argv)
 {
-	if (argc >= 3 && !strcmp(argv[1], "tables"))
-		return tables(argv[2], argc > 3 ? atof(argv[3]) : 1.0);
-	if (argc >= 2 && !strcmp(argv[1], "cost"))
-		return cost(argc > 2 ? atof(argv[2]) : 30, argc > 3 ? atoi(argv[3]) : 3);
+	double scale = 1.0, seconds = 30;
+	uint64_t seeds = 3;
+	tool_begin("optimize-patterns");
+	if (argc >= 3 && !strcmp(argv[1], "tables") &&
+	    (argc <= 3 || (!tool_parse_double(argv[3], &scale) && scale > 0)))
+		return tables(argv[2], scale);
+	if (argc >= 2 && !strcmp(argv[1], "cost") &&
+	    (argc <= 2 || (!tool_parse_double(argv[2], &seconds) && seconds > 0)) &&
+	    (argc <= 3 || (!tool_parse_u64(argv[3], TOOL_DEC, &seeds) && seeds >= 1 && seeds <= 16)))
+		return cost(seconds, (int)seeds);
 	fprintf(stderr, "usage: optimize-patterns tables OUT.c [SCALE] | cost [SECONDS] [SEEDS]\n");
 	return 2;
 }

@@ -109,6 +109,8 @@ expect 2 '--samples needs' $SELF --file "$T/lf" --samples 0x10
 expect 2 '--seconds needs' $SELF --seconds " 1"
 expect 2 "is not in 1..4096" $W "$B/zoneplate" --size "${tab}16"
 expect 2 "is not in 2..4096" $W "$B/spinfan" --size "+16"
+expect 2 "usage: discrepancy-compare" $W "$B/discrepancy-compare" "${tab}16"
+expect 2 "usage: optimize-patterns" $W "$B/optimize-patterns" cost 1 "010x"
 
 # ---- qrt-selftest --file: too short to assess ------------------------------
 # rngtest's view keeps 4 bytes for its continuous test, then 2500-byte blocks
