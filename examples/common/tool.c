@@ -25,7 +25,8 @@ static void check_stdout(void)
 	else if (stdout_errno)
 		e = stdout_errno;
 	bad = ferror(stdout);
-	if (fclose(stdout) == EOF) {
+	/* a stdout closed by the caller (>&-) is an error only if written to */
+	if (fclose(stdout) == EOF && (bad || errno != EBADF)) {
 		if (!bad)
 			e = errno;
 		bad = 1;
@@ -52,7 +53,7 @@ int tool_stdout_failed(void)
 {
 	if (!stdout_errno)
 		stdout_errno = errno;
-	return 1;
+	return stdout_errno == EPIPE ? 0 : 1;
 }
 
 int tool_write_error(const char *name, int err)

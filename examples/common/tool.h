@@ -27,7 +27,8 @@ void tool_begin(const char *prog);
 const char *tool_prog(void);
 
 /* Records the errno of a failed write to stdout (call it right after the
- * failing printf/fwrite/fputs); returns 1, the tools' failure status. */
+ * failing printf/fwrite/fputs) and returns the exit status: 1, or 0 when the
+ * reader closed the pipe (EPIPE), which ends the output normally. */
 int tool_stdout_failed(void);
 
 /* Reports a write error on NAME (a file name, or "standard output"):

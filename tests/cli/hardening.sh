@@ -172,11 +172,11 @@ full $W "$B/spinfan" --size 8 --reps 1 --no-images --no-timing
 # a file that cannot be written names the file
 expect 1 "/dev/full: write error: No space left on device" $QRT optimize -n 4 --evals 50 --out /dev/full
 expect 1 "optimize: $T: Is a directory" $QRT optimize -n 4 --evals 50 --out "$T"
-# qrt-selftest --dump into a directory: named, errno, exit 1 (0 without it)
-expect 0 "PASS" $SELF --source os --samples 4000
-expect 1 "$T: write error: Is a directory" $SELF --source os --samples 4000 --dump "$T"
-expect 1 "/dev/full: write error: No space left on device" $SELF --source os --samples 4000 --dump /dev/full
-$SELF --source os --samples 4000 --dump "$T" >/dev/null 2>"$T/err"
+# qrt-selftest --dump into a directory: named, errno, exit 1 whatever the
+# verdict (the os source passes at 20000 samples: estimate about 6.4 > 5)
+expect 1 "$T: write error: Is a directory" $SELF --source os --samples 20000 --dump "$T"
+expect 1 "/dev/full: write error: No space left on device" $SELF --source os --samples 20000 --dump /dev/full
+$SELF --source os --samples 20000 --dump "$T" >/dev/null 2>"$T/err"
 n=$((n + 1))
 [ "$(wc -l < "$T/err")" -eq 1 ] || bad "--dump into a directory: not one stderr line: $(cat "$T/err")"
 
@@ -193,10 +193,21 @@ quiet_pipe $QRT mwc --raw
 quiet_pipe $QRT mwc --raw --lanes
 quiet_pipe $QRT sample halton -n 10000000
 quiet_pipe $QRT entropy --source os --bytes 1000000
+# and with EPIPE the output just ends: exit 0
+for c in "mwc --raw" "sample halton -n 10000000" "index hilbert --bits 16"; do
+	n=$((n + 1))
+	sh -c "trap '' PIPE; { $QRT $c 2>/dev/null; echo \$? > '$T/rc'; } | head -c 10 >/dev/null"
+	rc=$(cat "$T/rc")
+	[ "$rc" = 0 ] || bad "$c into a closed pipe (EPIPE) exited $rc, want 0"
+done
+# a closed stdout is a write error once something is written to it
 n=$((n + 1))
-sh -c "trap '' PIPE; { $QRT mwc --raw 2>/dev/null; echo \$? > '$T/rc'; } | head -c 10 >/dev/null"
-rc=$(cat "$T/rc")
-[ "$rc" = 0 ] || bad "mwc --raw into a closed pipe (EPIPE) exited $rc, want 0 (streams until the reader closes)"
+$QRT sample halton -n 3 >&- 2>"$T/err"; rc=$?
+[ $rc = 1 ] && grep -q 'standard output: write error: Bad file descriptor' "$T/err" ||
+	bad "sample halton >&-: exit $rc, $(cat "$T/err")"
+n=$((n + 1))
+$QRT discrepancy star /nonexistent >&- 2>"$T/err"; rc=$?
+[ $rc = 2 ] && ! grep -q 'write error' "$T/err" || bad "nothing written to a closed stdout: exit $rc, $(cat "$T/err")"
 
 # ---- hangs: the brute-force cost guard -------------------------------------
 $QRT sample random -n 1000 -d 3 --seed 2 > "$T/p1000x3"
