@@ -11,10 +11,12 @@
 # fails here even when the host has the package.
 #
 # Needs root and mmdebstrap (in DEB_PACKAGES via tests/fresh/fresh.mk). The
-# mounts (/proc, /sys, /dev) live in a private mount namespace (unshare -m),
-# so they vanish with it whatever happens; the root is then deleted.
-# Environment: FRESH_SUITE (default bookworm), FRESH_DIR (where the root goes,
-# default /var/tmp; needs about 4 GB), FRESH_KEEP=1 keeps the root.
+# mounts (a tmpfs for the root, /proc, /sys, /dev) live in a private mount
+# namespace (unshare -m), so they vanish with it whatever happens.
+# Environment: FRESH_SUITE (default bookworm); FRESH_TMPFS=auto|yes|no (the
+# root on a tmpfs: auto = when more than 12 GB of memory is available; the
+# root needs about 4.5 GB); FRESH_DIR (where the root or its mount point
+# goes, default /var/tmp); FRESH_KEEP=1 keeps an on-disk root for a look.
 set -eu
 cd "$(dirname "$0")/../.."
 suite=${FRESH_SUITE:-bookworm}
@@ -49,6 +51,16 @@ else
 	say "mirror: none for $suite in /etc/apt/sources.list*; mmdebstrap's default"
 fi
 
+# The root lives on a tmpfs when the machine has the memory (dpkg's many
+# small writes and the final delete are then fast, and the tmpfs vanishes
+# with the mount namespace); else on disk under FRESH_DIR.
+avail_kb=$(awk '/^MemAvailable:/ { print $2 }' /proc/meminfo)
+tmpfs=no
+if [ "${FRESH_TMPFS:-auto}" = yes ] ||
+   { [ "${FRESH_TMPFS:-auto}" = auto ] && [ "${avail_kb:-0}" -gt $((12 * 1024 * 1024)) ]; }; then
+	tmpfs=yes
+fi
+[ "${FRESH_KEEP:-0}" = 1 ] && tmpfs=no
 root=$(mktemp -d "${FRESH_DIR:-/var/tmp}/qrt-fresh.XXXXXX")
 cleanup() {
 	rc=$?
@@ -69,34 +81,42 @@ cleanup() {
 	exit $rc
 }
 trap cleanup EXIT INT TERM
+if [ $tmpfs = yes ]; then
+	say "root on a tmpfs (MemAvailable $((avail_kb / 1024)) MB; FRESH_TMPFS=no for disk)"
+else
+	say "root on disk in $root"
+fi
 
-say "mmdebstrap --variant=apt --include=git,make,sudo $suite $root"
-# shellcheck disable=SC2086
-mmdebstrap --quiet --variant=apt --include=git,make,sudo "$suite" "$root" $mirrors
-say "bare root: $(du -sm --one-file-system "$root" | cut -f1) MB"
-cp -L /etc/resolv.conf "$root/etc/resolv.conf"
-
-git clone --quiet --no-local --no-checkout . "$root/root/qrt"
-git -C "$root/root/qrt" checkout --quiet --detach "$commit"
-say "cloned $commit into $root/root/qrt"
-
-# One private mount namespace for the mounts and both commands. Each command
-# runs alone in a clean environment, as root, from the clone.
+# Everything from here runs in one private mount namespace (unshare -m):
+# the tmpfs and the /proc, /sys, /dev mounts of the root exist only there
+# and vanish with it, whatever happens. Each README command runs alone in a
+# clean environment, as root, from the clone.
 unshare --mount --propagation private -- sh -eu -c '
-	root=$1; shift
+	suite=$1 root=$2 tmpfs=$3 commit=$4 mirrors=$5 start=$6; shift 6
+	say() { echo "fresh: $* ($(( $(date +%s) - start )) s)"; }
+	[ "$tmpfs" = no ] || mount -t tmpfs -o size=12g,mode=0755 qrt-fresh "$root"
+	say "mmdebstrap --variant=apt --include=git,make,sudo $suite $root"
+	# shellcheck disable=SC2086
+	mmdebstrap --quiet --variant=apt --include=git,make,sudo "$suite" "$root" $mirrors
+	say "bare root: $(du -sm --one-file-system "$root" | cut -f1) MB"
+	cp -L /etc/resolv.conf "$root/etc/resolv.conf"
+	git clone --quiet --no-local --no-checkout . "$root/root/qrt"
+	git -C "$root/root/qrt" checkout --quiet --detach "$commit"
+	say "cloned $commit into /root/qrt"
 	mount -t proc proc "$root/proc"
 	mount -t sysfs sysfs "$root/sys"
 	mount --rbind /dev "$root/dev"
 	for c in "$@"; do
 		t0=$(date +%s)
-		echo "fresh: # $c"
+		say "# $c"
 		if ! chroot "$root" /usr/bin/env -i HOME=/root TERM=dumb \
 			PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
 			sh -c "cd /root/qrt && $c"; then
-			echo "fresh: FAILED: \"$c\" on a bare $0 root ($(( $(date +%s) - t0 )) s)"
+			say "FAILED: \"$c\" on a bare $suite root, after $(( $(date +%s) - t0 )) s"
 			exit 1
 		fi
-		echo "fresh: \"$c\" passed in $(( $(date +%s) - t0 )) s"
+		say "\"$c\" passed in $(( $(date +%s) - t0 )) s"
 	done
-' "$suite" "$root" "$first" "$test_cmd"
-say "the README's commands pass on a bare $suite root; root grew to $(du -sm --one-file-system "$root" | cut -f1) MB"
+	say "root grew to $(du -sm --one-file-system "$root" | cut -f1) MB"
+' fresh "$suite" "$root" "$tmpfs" "$commit" "$mirrors" "$start" "$first" "$test_cmd"
+say "the README's commands pass on a bare $suite root"
