@@ -20,6 +20,7 @@
 #include "qrt/discrepancy.h"
 #include "qrt/optimize.h"
 #include "qrt/optimized.h"
+#include "qrt/sampler.h"
 #include "qrt/mwcx.h"
 
 #endif /* QRT_QRT_H */
