@@ -17,6 +17,13 @@ static inline uint32_t qrti_bitrev32(uint32_t x)
 #else
 	x = (x >> 16) | (x << 16);
 	x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
+/* Halton internals, shared with the tests: the chunk shape of base b (B =
+ * b^k <= 4096 digits at a time, C chunks), the key of a sampler's digit
+ * permutations, and the permutation of digit position j. */
+void qrti_halton_shape(uint32_t b, uint32_t *B, unsigned *k, unsigned *C);
+uint64_t qrti_halton_key(const qrt_sampler *s);
+void qrti_halton_digit_perm(uint64_t key, uint32_t b, unsigned j, uint16_t *perm);
+
 #endif
 	x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
 	x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
@@ -71,6 +78,21 @@ static inline uint32_t qrti_owen32(uint32_t v, uint32_t seed)
 static inline uint32_t qrti_seed32(uint64_t k)
 {
 	return (uint32_t)(qrti_splitmix64_mix(k) >> 32);
+}
+
+/* Rev-domain Sobol' dimension 1: the Joe-Kuo dimension with polynomial
+ * x + 1 has the Pascal matrix mod 2 as generator, whose column j holds the
+ * bits t with t a submask of j (Lucas), so the reversed value's bit t is
+ * the parity of the set index bits j that are supermasks of t: a superset
+ * transform over the 5-bit bit positions, five shift-xor steps. */
+static inline uint32_t qrti_sobol1_rev(uint32_t s)
+{
+	s ^= (s >> 1) & 0x55555555u;
+	s ^= (s >> 2) & 0x33333333u;
+	s ^= (s >> 4) & 0x0f0f0f0fu;
+	s ^= (s >> 8) & 0x00ff00ffu;
+	s ^= (s >> 16) & 0x0000ffffu;
+	return s;
 }
 
 /* ---- exact integer helpers ------------------------------------------------------ */
@@ -160,5 +182,12 @@ struct qrti_tech {
 	void (*start)(const qrt_sampler *s, qrt_sample *st);
 	void (*get)(const qrt_sample *st, int e, uint32_t out[2]);
 };
+
+/* Halton internals, shared with the tests: the chunk shape of base b (B =
+ * b^k <= 4096 digits at a time, C chunks), the key of a sampler's digit
+ * permutations, and the permutation of digit position j. */
+void qrti_halton_shape(uint32_t b, uint32_t *B, unsigned *k, unsigned *C);
+uint64_t qrti_halton_key(const qrt_sampler *s);
+void qrti_halton_digit_perm(uint64_t key, uint32_t b, unsigned j, uint16_t *perm);
 
 #endif

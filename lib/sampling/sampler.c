@@ -364,21 +364,6 @@ static void get_optimized(const qrt_sample *st, int e, uint32_t out[2])
 	out[1] = (y < 4294967296.0 ? (uint32_t)y : 0u) + (uint32_t)(sh >> 32);
 }
 
-/* Rev-domain Sobol' dimension 1: the Joe-Kuo dimension with polynomial
- * x + 1 has the Pascal matrix mod 2 as generator, whose column j holds the
- * bits t with t a submask of j (Lucas), so the reversed value's bit t is
- * the parity of the set index bits j that are supermasks of t: a superset
- * transform over the 5-bit bit positions, five shift-xor steps. */
-static inline uint32_t sobol1_rev(uint32_t s)
-{
-	s ^= (s >> 1) & 0x55555555u;
-	s ^= (s >> 2) & 0x33333333u;
-	s ^= (s >> 4) & 0x0f0f0f0fu;
-	s ^= (s >> 8) & 0x00ff00ffu;
-	s ^= (s >> 16) & 0x0000ffffu;
-	return s;
-}
-
 static void get_sobol(const qrt_sample *st, int e, uint32_t out[2])
 {
 	const qrt_sampler *s = st->s;
@@ -390,7 +375,7 @@ static void get_sobol(const qrt_sample *st, int e, uint32_t out[2])
 	 * the index itself) and 1, each Owen-scrambled on the reversed value */
 	out[0] = qrti_bitrev32(qrti_lk32(idx, s->eaux[ef->dim]));
 	if (ef->size == 2)
-		out[1] = qrti_bitrev32(qrti_lk32(sobol1_rev(idx), s->eaux[ef->dim + 1]));
+		out[1] = qrti_bitrev32(qrti_lk32(qrti_sobol1_rev(idx), s->eaux[ef->dim + 1]));
 }
 
 static void get_qs(const qrt_sample *st, int e, uint32_t out[2])

@@ -35,7 +35,12 @@ struct hdesc {
 	uint64_t BC;   /* B^C, for indices >= 2^32 */
 };
 
-static void halton_shape(uint32_t b, uint32_t *B, unsigned *k, unsigned *C)
+uint64_t qrti_halton_key(const qrt_sampler *s)
+{
+	return qrti_hash2(s->key, UINT64_C(0x4a170e));
+}
+
+void qrti_halton_shape(uint32_t b, uint32_t *B, unsigned *k, unsigned *C)
 {
 	uint64_t p = 1;
 	unsigned n = 0;
@@ -64,7 +69,7 @@ static size_t halton_bytes(const qrt_sampler *s, size_t *perm_off)
 		unsigned k, C;
 		if (b == 2)
 			continue;
-		halton_shape(b, &B, &k, &C);
+		qrti_halton_shape(b, &B, &k, &C);
 		total += (size_t)C * B * sizeof(uint32_t);
 		if (b > bmax)
 			bmax = b;
@@ -74,7 +79,7 @@ static size_t halton_bytes(const qrt_sampler *s, size_t *perm_off)
 }
 
 /* Fisher-Yates with MWC: the permutation of digit position j of base b. */
-static void digit_perm(uint64_t key, uint32_t b, unsigned j, uint16_t *perm)
+void qrti_halton_digit_perm(uint64_t key, uint32_t b, unsigned j, uint16_t *perm)
 {
 	qrt_mwc g;
 	uint32_t i;
@@ -96,7 +101,7 @@ static void halton_build(qrt_sampler *s, unsigned char *base, size_t perm_off)
 	struct hdesc *D = (struct hdesc *)base;
 	uint32_t *T0 = (uint32_t *)(base + sizeof(struct hdesc) * s->plan.dims);
 	uint16_t *perm = (uint16_t *)(base + perm_off);
-	uint64_t key = qrti_hash2(s->key, UINT64_C(0x4a170e));
+	uint64_t key = qrti_halton_key(s);
 	uint32_t off = 0;
 	unsigned d;
 	for (d = 0; d < s->plan.dims; d++) {
@@ -106,7 +111,7 @@ static void halton_build(qrt_sampler *s, unsigned char *base, size_t perm_off)
 		if (b == 2) {
 			uint32_t mask = 0;
 			for (j = 0; j < 32; j++) {
-				digit_perm(key, 2, j, perm);
+				qrti_halton_digit_perm(key, 2, j, perm);
 				mask |= (uint32_t)perm[0] << (31 - j);
 			}
 			D[d].off = 0;
@@ -117,7 +122,7 @@ static void halton_build(qrt_sampler *s, unsigned char *base, size_t perm_off)
 			D[d].BC = 1;
 			continue;
 		}
-		halton_shape(b, &B, &k, &C);
+		qrti_halton_shape(b, &B, &k, &C);
 		D[d].off = off;
 		D[d].B = B;
 		D[d].C = C;
@@ -137,7 +142,7 @@ static void halton_build(qrt_sampler *s, unsigned char *base, size_t perm_off)
 					w *= b;
 				for (v = 0; v < u; v++)
 					bu *= b;
-				digit_perm(key, b, t * k + u, perm);
+				qrti_halton_digit_perm(key, b, t * k + u, perm);
 				for (c = 0; c < B; c++)
 					T[c] += perm[(c / bu) % b] * w;
 			}
@@ -218,12 +223,27 @@ static size_t pmj_bytes(const qrt_sampler *s, size_t *gen_bytes)
 	return 2 * P * sizeof(uint32_t) + *gen_bytes;
 }
 
+/* The order of the points for (pixel, effect): a shuffle inside each octave
+ * [2^(k-1), 2^k) of sample indices (and inside the last, partial one), so
+ * every power-of-two prefix is the same prefix of the table, still a net,
+ * while the effects are paired at random within each octave. */
+static inline uint32_t octave_shuffle(uint32_t i, uint64_t spp, uint64_t key)
+{
+	unsigned k = qrti_bitlen64(i);
+	uint32_t base, n;
+	if (k <= 1)
+		return i;
+	base = UINT32_C(1) << (k - 1);
+	n = (uint64_t)base * 2 <= spp ? base : (uint32_t)(spp - base);
+	return base + qrti_permute32(i - base, n, k - 1, key + k);
+}
+
 void qrti_pmj02_get(const qrt_sample *st, int e, uint32_t out[2])
 {
 	const qrt_sampler *s = st->s;
 	const uint32_t *T = (const uint32_t *)s->table;
 	uint64_t pe = qrti_splitmix64_mix(st->pkey ^ s->ekey[e]);
-	uint32_t j = qrti_permute32(st->index, s->spp, s->log2spp, pe);
+	uint32_t j = octave_shuffle(st->index, s->spp, pe);
 	uint64_t m = qrti_splitmix64_mix(pe + UINT64_C(0x9e3779b97f4a7c15));
 	out[0] = T[2 * (size_t)j] ^ (uint32_t)m;
 	if (s->plan.effect[e].size == 2)
