@@ -10,8 +10,17 @@
 
 /* ---- bit tricks ------------------------------------------------------------ */
 
+#if defined(__has_builtin)
+#if __has_builtin(__builtin_bitreverse32)
+#define QRTI_HAVE_BITREVERSE32 1
+#endif
+#endif
+
 static inline uint32_t qrti_bitrev32(uint32_t x)
 {
+#ifdef QRTI_HAVE_BITREVERSE32
+	return __builtin_bitreverse32(x);
+#endif
 #if defined(__GNUC__) || defined(__clang__)
 	x = __builtin_bswap32(x);
 #else
@@ -29,6 +38,22 @@ void qrti_halton_digit_perm(uint64_t key, uint32_t b, unsigned j, uint16_t *perm
 	x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
 	x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
 	return x;
+}
+
+/* Reverses the bits of both 32-bit halves of x at once and swaps the halves:
+ * returns (rev(lo) << 32) | rev(hi), for half the cost of two qrti_bitrev32. */
+static inline uint64_t qrti_bitrev32x2(uint64_t x)
+{
+	x = ((x >> 1) & UINT64_C(0x5555555555555555)) | ((x & UINT64_C(0x5555555555555555)) << 1);
+	x = ((x >> 2) & UINT64_C(0x3333333333333333)) | ((x & UINT64_C(0x3333333333333333)) << 2);
+	x = ((x >> 4) & UINT64_C(0x0f0f0f0f0f0f0f0f)) | ((x & UINT64_C(0x0f0f0f0f0f0f0f0f)) << 4);
+#if defined(__GNUC__) || defined(__clang__)
+	return __builtin_bswap64(x);
+#else
+	x = ((x >> 8) & UINT64_C(0x00ff00ff00ff00ff)) | ((x & UINT64_C(0x00ff00ff00ff00ff)) << 8);
+	x = ((x >> 16) & UINT64_C(0x0000ffff0000ffff)) | ((x & UINT64_C(0x0000ffff0000ffff)) << 16);
+	return (x >> 32) | (x << 32);
+#endif
 }
 
 /* Bit t of x moves to bit 2t. */

@@ -337,7 +337,7 @@ static void get_cmj(const qrt_sample *st, int e, uint32_t out[2])
 	col = c - row * s->nx;
 	h = stream(pe, 1);
 	sx = qrti_permute32(col, s->nx, s->log2nx, h);
-	sy = qrti_permute32(row, s->ny, s->log2ny, stream(pe, 2));
+	sy = qrti_permute32(row, s->ny, s->log2ny, (h >> 32) | (h << 32));
 	h = stream(pe, 3 + (uint64_t)st->index);
 	out[0] = qrti_stratum32(col * s->ny + sy, s->spp, s->log2spp, (uint32_t)h);
 	out[1] = qrti_stratum32(row * s->nx + sx, s->spp, s->log2spp, (uint32_t)(h >> 32));
@@ -370,12 +370,19 @@ static void get_sobol(const qrt_sample *st, int e, uint32_t out[2])
 	const struct qrt_plan_effect *ef = &s->plan.effect[e];
 	/* the nested scramble of the index (bit j flipped by the bits above
 	 * it, the high ones through the seed) ... */
-	uint32_t idx = qrti_bitrev32(qrti_lk32((uint32_t)st->a, qrti_seed32(st->b ^ s->ekey[e])));
+	uint32_t seed = (uint32_t)(((st->b ^ s->ekey[e]) * UINT64_C(0x9e3779b97f4a7c15)) >> 32);
+	uint32_t idx = qrti_bitrev32(qrti_lk32((uint32_t)st->a, seed));
 	/* ... then Sobol' dimensions 0 (van der Corput: the reversed value is
-	 * the index itself) and 1, each Owen-scrambled on the reversed value */
-	out[0] = qrti_bitrev32(qrti_lk32(idx, s->eaux[ef->dim]));
-	if (ef->size == 2)
-		out[1] = qrti_bitrev32(qrti_lk32(qrti_sobol1_rev(idx), s->eaux[ef->dim + 1]));
+	 * the index itself) and 1, each Owen-scrambled on the reversed value,
+	 * both reversed back in one go */
+	if (ef->size == 2) {
+		uint64_t r = qrti_bitrev32x2(((uint64_t)qrti_lk32(idx, s->eaux[ef->dim]) << 32) |
+					     qrti_lk32(qrti_sobol1_rev(idx), s->eaux[ef->dim + 1]));
+		out[0] = (uint32_t)r;
+		out[1] = (uint32_t)(r >> 32);
+	} else {
+		out[0] = qrti_bitrev32(qrti_lk32(idx, s->eaux[ef->dim]));
+	}
 }
 
 static void get_qs(const qrt_sample *st, int e, uint32_t out[2])
@@ -406,12 +413,10 @@ static void get_qs(const qrt_sample *st, int e, uint32_t out[2])
 void qrti_halton_get(const qrt_sample *st, int e, uint32_t out[2]);
 void qrti_pmj02_get(const qrt_sample *st, int e, uint32_t out[2]);
 
-int qrt_sampler_get_u32(const qrt_sample *st, int e, uint32_t out[2])
+/* The effect's values; st, its sampler and e already checked. */
+static inline void get(const qrt_sample *st, int e, uint32_t out[2])
 {
-	const qrt_sampler *s;
-	if (!st || !out || !(s = st->s) || e < 0 || (unsigned)e >= s->plan.count)
-		return QRT_EINVAL;
-	switch (s->technique) {
+	switch (st->s->technique) {
 	case QRT_TECH_INDEPENDENT: get_independent(st, e, out); break;
 	case QRT_TECH_STRATIFIED: get_stratified(st, e, out); break;
 	case QRT_TECH_HALTON: qrti_halton_get(st, e, out); break;
@@ -421,14 +426,31 @@ int qrt_sampler_get_u32(const qrt_sample *st, int e, uint32_t out[2])
 	case QRT_TECH_OPTIMIZED: get_optimized(st, e, out); break;
 	default: get_qs(st, e, out); break;
 	}
-	return s->plan.effect[e].size;
+}
+
+/* The size of effect e of st's sampler, or 0 when st or e is not valid. */
+static inline unsigned effect_size(const qrt_sample *st, int e)
+{
+	if (!st || !st->s || e < 0 || (unsigned)e >= st->s->plan.count)
+		return 0;
+	return st->s->plan.effect[e].size;
+}
+
+int qrt_sampler_get_u32(const qrt_sample *st, int e, uint32_t out[2])
+{
+	unsigned n = effect_size(st, e);
+	if (!n || !out)
+		return QRT_EINVAL;
+	get(st, e, out);
+	return (int)n;
 }
 
 double qrt_sampler_get1d(const qrt_sample *st, int e)
 {
 	uint32_t u[2];
-	if (qrt_sampler_get_u32(st, e, u) != 1)
+	if (effect_size(st, e) != 1)
 		return 0.0 / 0.0;
+	get(st, e, u);
 	return (double)u[0] * 0x1p-32;
 }
 
@@ -437,12 +459,11 @@ int qrt_sampler_get2d(const qrt_sample *st, int e, double out[2])
 	uint32_t u[2];
 	if (!out)
 		return QRT_EINVAL;
-	if (!st || !st->s || e < 0 || (unsigned)e >= st->s->plan.count ||
-	    st->s->plan.effect[e].size != 2) {
+	if (effect_size(st, e) != 2) {
 		out[0] = out[1] = 0.0 / 0.0;
 		return QRT_EINVAL;
 	}
-	qrt_sampler_get_u32(st, e, u);
+	get(st, e, u);
 	out[0] = (double)u[0] * 0x1p-32;
 	out[1] = (double)u[1] * 0x1p-32;
 	return QRT_OK;
