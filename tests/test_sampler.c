@@ -1073,6 +1073,45 @@ static void errors_and_limits(void **state)
 	}
 }
 
+/* qrt_sobol_fill_u32 (the fast consecutive Sobol' points) equals
+ * qrt_sobol_u32 point by point: from index 0, from odd starts, up to the
+ * last index 2^32 - 1, across its 16-dimension passes and at the last
+ * dimensions; bad arguments are errors. */
+static void sobol_fill_matches(void **state)
+{
+	static uint32_t out[3000 * 40];
+	static const struct {
+		uint64_t i0;
+		size_t n;
+		unsigned d0, dims;
+	} runs[] = {
+		{ 0, 3000, 0, 8 }, { 12345, 1000, 3, 37 }, { 0xffffffffu - 999, 1000, 980, 44 },
+		{ 0xffffffffu, 1, 0, 2 }, { (UINT64_C(1) << 31) - 500, 1000, 1, 16 },
+		{ 7, 1, 1023, 1 },
+	};
+	size_t r, k;
+	unsigned t;
+	uint32_t want;
+	(void)state;
+	for (r = 0; r < sizeof runs / sizeof runs[0]; r++) {
+		assert_int_equal(qrt_sobol_fill_u32(runs[r].i0, runs[r].n, runs[r].d0, runs[r].dims, out), 0);
+		for (k = 0; k < runs[r].n; k++)
+			for (t = 0; t < runs[r].dims; t++) {
+				assert_int_equal(qrt_sobol_u32(runs[r].i0 + k, runs[r].d0 + t, &want), 0);
+				assert_int_equal(out[k * runs[r].dims + t], want);
+			}
+	}
+	out[0] = 7;
+	assert_int_equal(qrt_sobol_fill_u32(0xffffffffu, 2, 0, 2, out), QRT_ERANGE);
+	assert_int_equal(qrt_sobol_fill_u32(UINT64_C(1) << 32, 1, 0, 2, out), QRT_ERANGE);
+	assert_int_equal(qrt_sobol_fill_u32(0, 1, 1023, 2, out), QRT_EINVAL);
+	assert_int_equal(qrt_sobol_fill_u32(0, 1, 1024, 1, out), QRT_EINVAL);
+	assert_int_equal(qrt_sobol_fill_u32(0, 1, 0, 0, out), QRT_EINVAL);
+	assert_int_equal(qrt_sobol_fill_u32(0, 1, 0, 1, NULL), QRT_EINVAL);
+	assert_int_equal(qrt_sobol_fill_u32(0, 0, 0, 1, NULL), 0);
+	assert_int_equal(out[0], 7);
+}
+
 /* Optimized: each pixel's 2D effect is the shipped pattern (as 32-bit
  * fractions, 1.0 wrapping to 0) shifted on the torus. */
 static void optimized_is_shifted_table(void **state)
@@ -1136,6 +1175,7 @@ int main(void)
 		cmocka_unit_test(stratum_point_exact),
 		cmocka_unit_test(errors_and_limits),
 		cmocka_unit_test(optimized_is_shifted_table),
+		cmocka_unit_test(sobol_fill_matches),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -11,6 +11,7 @@ int cmd_entropy(int argc, char **argv);
 int cmd_sample(int argc, char **argv);
 int cmd_index(int argc, char **argv);
 int cmd_qs(int argc, char **argv);
+int cmd_sampler(int argc, char **argv);
 int cmd_discrepancy(int argc, char **argv);
 int cmd_optimize(int argc, char **argv);
 
@@ -20,6 +21,7 @@ static const struct cli_command commands[] = {
 	{ "sample", cmd_sample, "point sets and sequences (halton, sobol, poisson, ...)" },
 	{ "index", cmd_index, "spatial maps i -> (j, k): hilbert, morton, gray, xor" },
 	{ "qs", cmd_qs, "one pixel's quasi-spectral samples" },
+	{ "sampler", cmd_sampler, "one pixel's samples from the renderer sampler (qrt/sampler.h)" },
 	{ "discrepancy", cmd_discrepancy, "star, edge and L2 discrepancies of a point set" },
 	{ "optimize", cmd_optimize, "discrepancy-optimized N-point pattern (Nelder-Mead)" },
 };

@@ -58,6 +58,21 @@ QRT_API int qrt_hammersley(uint64_t i, uint64_t n, unsigned dims, int scramble,
 QRT_API int qrt_sobol_u32(uint64_t i, unsigned d, uint32_t *out);
 
 /**
+ * Consecutive Sobol' points, fast: out[k * dims + t] = the qrt_sobol_u32()
+ * value of coordinate d0 + t of point i0 + k, for k < n, t < dims. The
+ * first point is computed directly, each next one from the last with one
+ * xor per coordinate (from i - 1 to i the index bits 0..c flip, c = the
+ * trailing zeros of i, so the value changes by the xor of the direction
+ * numbers 0..c, tabulated per call), so the cost per coordinate is a load
+ * and an xor. Index-addressable like qrt_sobol_u32(): the values do not
+ * depend on i0 or n. Returns QRT_EINVAL for out = NULL with n > 0, dims = 0
+ * or d0 + dims > QRT_SOBOL_MAX_DIM, and QRT_ERANGE when i0 + n - 1 exceeds
+ * QRT_SOBOL_MAX_INDEX (out untouched). n = 0 writes nothing.
+ */
+QRT_API int qrt_sobol_fill_u32(uint64_t i0, size_t n, unsigned d0, unsigned dims,
+			       uint32_t *out);
+
+/**
  * Sobol' coordinate d of point i in [0, 1): QRT_SCRAMBLE_NONE, or
  * QRT_SCRAMBLE_OWEN (nested scrambling of the 32 bits, each bit flipped by a
  * hash of (seed, d, bit position, the bits above it)). QRT_SCRAMBLE_PERMUTE
@@ -66,6 +81,32 @@ QRT_API int qrt_sobol_u32(uint64_t i, unsigned d, uint32_t *out);
  * scramble.
  */
 QRT_API double qrt_sobol(uint64_t i, unsigned d, int scramble, uint64_t seed);
+
+/**
+ * Fast hash-based nested (Owen) scrambling of a 32-bit fraction v (v / 2^32;
+ * bit 31 is its first binary digit): digit t is flipped by a function of
+ * (seed, the t digits above it), so fractions that share their first t
+ * digits keep sharing them and every (t,m,s)-net stays one. Laine-Karras
+ * style (Burley, "Practical Hash-based Owen Scrambling", JCGT 2020): the
+ * bits are reversed, put through a few multiply/xor/add steps that only
+ * carry upward (Vegdahl's constants), and reversed back; about 25
+ * operations. The flips are a fixed function of the seed and the higher
+ * digits, not independent fair coins as in Owen's definition: use
+ * QRT_SCRAMBLE_OWEN (qrt_sobol(), qrt_radical_inverse_scrambled()) for the
+ * exact per-digit scramble. seed: any value.
+ */
+QRT_API uint32_t qrt_owen_fast_u32(uint32_t v, uint64_t seed);
+
+/**
+ * Sobol' dimensions 0 and 1 of point i (a (0,2)-sequence: every aligned block
+ * of 2^m points is a (0,m,2)-net), each scrambled with qrt_owen_fast_u32()
+ * under its own seed derived from seed: out[0], out[1] are 32-bit fractions.
+ * Every power-of-two prefix (and aligned block) stays a (0,m,2)-net. About 20
+ * times faster than qrt_sobol(i, 0 and 1, QRT_SCRAMBLE_OWEN, seed) (`make
+ * bench`). Returns QRT_EINVAL for out = NULL, QRT_ERANGE for
+ * i > QRT_SOBOL_MAX_INDEX.
+ */
+QRT_API int qrt_sobol_owen2d_u32(uint64_t i, uint64_t seed, uint32_t out[2]);
 
 /** Most points qrt_pmj02() generates (2^16): generation costs about O(N^2). */
 #define QRT_PMJ02_MAX_POINTS (UINT32_C(1) << 16)
