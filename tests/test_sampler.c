@@ -354,6 +354,8 @@ static void technique_names(void **state)
 
 /* ---- properties ---------------------------------------------------------------- */
 
+static double chi2_uniform(const unsigned *cnt, unsigned bins, double n);
+
 static uint64_t rnd(uint64_t *s)
 {
 	uint64_t z = (*s += UINT64_C(0x9e3779b97f4a7c15));
@@ -709,6 +711,70 @@ static void halton_tables_match_digit_loop(void **state)
 		}
 	}
 	done(&f);
+}
+
+/* qrt_sobol_owen2d_u32: every power-of-two prefix up to 2^16 points, and
+ * aligned blocks of 2^10 further on (up to index 2^32 - 1), are
+ * (0,m,2)-nets for several seeds; qrt_owen_fast_u32 is the scramble of
+ * dimension 0 under some seed (nested: it keeps the net too); over 16384
+ * seeds, point 12345 is uniform in 256 bins of its top byte and of bits
+ * 8..15 of each coordinate (chi2 below 414.5, probability 1e-9). */
+static void fast_owen_sobol2d(void **state)
+{
+	static uint32_t X[1 << 16], Y[1 << 16];
+	static const uint64_t blocks[] = { UINT64_C(1) << 20, UINT64_C(0xfffffc00), 123456 * 1024 };
+	unsigned cnt[4][256], k, m;
+	uint64_t seed;
+	uint32_t i;
+	(void)state;
+	for (seed = 0; seed < 4; seed++) {
+		for (i = 0; i < (1u << 16); i++) {
+			uint32_t o[2];
+			assert_int_equal(qrt_sobol_owen2d_u32(i, seed * UINT64_C(0x123456789), o), 0);
+			X[i] = o[0];
+			Y[i] = o[1];
+		}
+		for (m = 0; m <= 16; m++)
+			if (!is_net(X, Y, m))
+				fail_msg("seed %u: prefix 2^%u is not a net", (unsigned)seed, m);
+		for (k = 0; k < 3; k++) {
+			for (i = 0; i < 1024; i++) {
+				uint32_t o[2];
+				assert_int_equal(qrt_sobol_owen2d_u32(blocks[k] + i, seed, o), 0);
+				X[i] = o[0];
+				Y[i] = o[1];
+			}
+			assert_true(is_net(X, Y, 10));
+		}
+		/* dimension 0 with qrt_owen_fast_u32 over the unscrambled value:
+		 * still one value per interval of 2^-16 */
+		{
+			static unsigned char seen[1 << 16];
+			memset(seen, 0, sizeof seen);
+			for (i = 0; i < (1u << 16); i++) {
+				uint32_t v;
+				qrt_sobol_u32(i, 0, &v);
+				assert_int_equal(seen[qrt_owen_fast_u32(v, seed) >> 16]++, 0);
+			}
+		}
+	}
+	memset(cnt, 0, sizeof cnt);
+	for (seed = 0; seed < 16384; seed++) {
+		uint32_t o[2];
+		qrt_sobol_owen2d_u32(12345, seed, o);
+		cnt[0][o[0] >> 24]++;
+		cnt[1][o[1] >> 24]++;
+		cnt[2][(o[0] >> 8) & 255]++;
+		cnt[3][(o[1] >> 8) & 255]++;
+	}
+	for (k = 0; k < 4; k++)
+		if (chi2_uniform(cnt[k], 256, 16384) > 414.5)
+			fail_msg("histogram %u: chi2 %.1f", k, chi2_uniform(cnt[k], 256, 16384));
+	{
+		uint32_t o[2];
+		assert_int_equal(qrt_sobol_owen2d_u32(UINT64_C(1) << 32, 0, o), QRT_ERANGE);
+		assert_int_equal(qrt_sobol_owen2d_u32(0, 0, NULL), QRT_EINVAL);
+	}
 }
 
 /* Cells of a 2D effect on the technique's grid: stratified and cmj put one
@@ -1168,6 +1234,7 @@ int main(void)
 		cmocka_unit_test(fast_owen_nested_and_balanced),
 		cmocka_unit_test(halton_tables_match_digit_loop),
 		cmocka_unit_test(fast_owen_sobol_nets),
+		cmocka_unit_test(fast_owen_sobol2d),
 		cmocka_unit_test(stratified_grids),
 		cmocka_unit_test(halton_pairwise_stratified),
 		cmocka_unit_test(uniform_marginals),
