@@ -182,16 +182,23 @@ static inline uint32_t qrti_permute32(uint32_t x, uint64_t n, unsigned w, uint64
 	if (n <= 1)
 		return 0;
 	do {
-		x = (x ^ k0) & mask;
-		x = (x * 0xe170893du) & mask;
+		/* the low w bits of a sum or product depend only on the low w
+		 * bits of its inputs, so masking before each right shift is
+		 * enough */
+		x ^= k0;
+		x *= 0xe170893du;
+		x &= mask;
 		x ^= x >> s1;
-		x = (x + k1) & mask;
-		x = (x * (k1 | 1u)) & mask;
+		x += k1;
+		x *= k1 | 1u;
+		x &= mask;
 		x ^= x >> s2;
-		x = (x * 0x0929eb3fu) & mask;
+		x *= 0x0929eb3fu;
+		x &= mask;
 		x ^= x >> s1;
-		x = (x + (k0 >> 7)) & mask;
-		x = (x * 0x6935fa69u) & mask;
+		x += k0 >> 7;
+		x *= 0x6935fa69u;
+		x &= mask;
 		x ^= x >> s2;
 	} while ((uint64_t)x >= n);
 	return x;

@@ -302,6 +302,15 @@ static uint32_t strat1(const qrt_sample *st, uint64_t pe)
 	return qrti_stratum32(j, s->spp, s->log2spp, (uint32_t)stream(pe, 1 + (uint64_t)st->index));
 }
 
+/* The row of cell c of the nx x ny grid: c / nx, by a shift when nx is a
+ * power of two. */
+static inline uint32_t split_cell(const qrt_sampler *s, uint32_t c)
+{
+	if ((s->nx & (s->nx - 1)) == 0)
+		return c >> s->log2nx;
+	return qrti_fastdiv(c, s->recip);
+}
+
 static void get_stratified(const qrt_sample *st, int e, uint32_t out[2])
 {
 	const qrt_sampler *s = st->s;
@@ -312,7 +321,7 @@ static void get_stratified(const qrt_sample *st, int e, uint32_t out[2])
 		return;
 	}
 	c = qrti_permute32(st->index, s->spp, s->log2spp, pe);
-	cy = qrti_fastdiv(c, s->recip);
+	cy = split_cell(s, c);
 	cx = c - cy * s->nx;
 	h = stream(pe, 1 + (uint64_t)st->index);
 	out[0] = qrti_stratum32(cx, s->nx, s->log2nx, (uint32_t)h);
@@ -333,7 +342,7 @@ static void get_cmj(const qrt_sample *st, int e, uint32_t out[2])
 	 * c / nx; the fine column inside the coarse one is the row's shuffle
 	 * (shared by every column), the fine row the column's. */
 	c = qrti_permute32(st->index, s->spp, s->log2spp, pe);
-	row = qrti_fastdiv(c, s->recip);
+	row = split_cell(s, c);
 	col = c - row * s->nx;
 	h = stream(pe, 1);
 	sx = qrti_permute32(col, s->nx, s->log2nx, h);
