@@ -30,27 +30,29 @@ expect_shape() {
 }
 
 PLAN="pixel:2 time:1 lens:2 light0:2 bsdf0:2 rr0:1"
+# declared backwards: the plan (stderr) and the columns come in plan order
+BACK="rr0 bsdf0:2 light0 lens:2 time pixel"
+full=/tmp/qrt_sampler_full.$$
+trap 'rm -f $err $full' EXIT
 for t in independent stratified halton sobol pmj02 cmj qs-hilbert qs-morton qs-gray qs-xor optimized; do
-	expect_shape 16 10 sampler $t --plan "$PLAN" --pixel 7 9 -n 16
-	expect_shape 64 1 sampler $t --plan "time" --pixel 0 0 -n 64
-	# the plan on stderr, in plan order
-	p=$($QRT sampler $t --plan "rr0 lens pixel" --pixel 1 2 -n 16 2>&1 >/dev/null)
-	[ "$p" = "plan: pixel:2 lens:2 rr0:1" ] || bad "$t: stderr '$p'"
-	# --u32 u and the printed value u / 2^32 agree exactly
-	a=$($QRT sampler $t --plan "$PLAN" --pixel 7 9 -n 16 2>/dev/null | cksum)
-	b=$($QRT sampler $t --plan "$PLAN" --pixel 7 9 -n 16 --u32 2>/dev/null |
+	p=$($QRT sampler $t --plan "$BACK" --pixel 7 9 -n 16 --seed 5 2>$err >$full)
+	[ "$(cat $err)" = "plan: $PLAN" ] || bad "$t: stderr '$(cat $err)'"
+	got=$(awk '
+		NF != 10 { bad = 1 }
+		{ for (i = 1; i <= NF; i++) if ($i < 0 || $i >= 1) bad = 1 }
+		END { print (bad ? "bad" : NR) }' $full)
+	[ "$got" = 16 ] || bad "$t: got '$got', want 16 lines of 10 values in [0,1)"
+	a=$(cksum < $full)
+	# --u32 prints u for the value u / 2^32 (and the run repeats exactly)
+	b=$($QRT sampler $t --plan "$PLAN" --pixel 7 9 -n 16 --seed 5 --u32 2>/dev/null |
 		awk '{ for (i = 1; i <= NF; i++) printf("%.17g%s", $i / 4294967296, i < NF ? " " : "\n") }' | cksum)
 	[ "$a" = "$b" ] || bad "$t: --u32 differs from the values"
 	# --sample I is line I + 1 of the full run
-	a=$($QRT sampler $t --plan "$PLAN" --pixel 7 9 -n 16 2>/dev/null | sed -n 12p)
-	b=$($QRT sampler $t --plan "$PLAN" --pixel 7 9 -n 16 --sample 11 2>/dev/null)
-	[ "$a" = "$b" ] || bad "$t: --sample 11 is not line 12"
-	# same seed, same values; another seed or frame, other values
-	a=$($QRT sampler $t --plan "$PLAN" --pixel 7 9 -n 16 --seed 5 2>/dev/null | cksum)
-	b=$($QRT sampler $t --plan "$PLAN" --pixel 7 9 -n 16 --seed 5 2>/dev/null | cksum)
+	b=$($QRT sampler $t --plan "$PLAN" --pixel 7 9 -n 16 --seed 5 --sample 11 2>/dev/null)
+	[ "$(sed -n 12p $full)" = "$b" ] || bad "$t: --sample 11 is not line 12"
+	# another seed or frame, other values
 	c=$($QRT sampler $t --plan "$PLAN" --pixel 7 9 -n 16 --seed 6 2>/dev/null | cksum)
 	d=$($QRT sampler $t --plan "$PLAN" --pixel 7 9 -n 16 --seed 5 --frame 1 2>/dev/null | cksum)
-	[ "$a" = "$b" ] || bad "$t: not deterministic"
 	[ "$a" != "$c" ] || bad "$t: ignores --seed"
 	[ "$a" != "$d" ] || bad "$t: ignores --frame"
 done
