@@ -13,7 +13,8 @@
 /* ---- registered modules: one line each, in the order they run ---------- */
 #define PRT_MODULES(X) \
 	X(mwc) \
-	X(mwcx)
+	X(mwcx) \
+	X(sampler)
 
 #define PRT_DECLARE(name) void prt_kat_##name(void);
 PRT_MODULES(PRT_DECLARE)
