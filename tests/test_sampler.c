@@ -1123,6 +1123,14 @@ static void errors_and_limits(void **state)
 	assert_int_equal(qrt_sampler_get_u32(&st, 0, NULL), QRT_EINVAL);
 	assert_int_equal(qrt_sampler_get_u32(&st, 2, u), QRT_EINVAL);
 	assert_true(isnan(qrt_sampler_get1d(NULL, 0)));
+	{
+		qrt_sample zero;
+		double d2[2];
+		memset(&zero, 0, sizeof zero);
+		assert_int_equal(qrt_sampler_get_u32(&zero, 0, u), QRT_EINVAL);
+		assert_int_equal(qrt_sampler_get2d(&zero, 0, d2), QRT_EINVAL);
+		assert_true(isnan(qrt_sampler_get1d(&zero, 1)));
+	}
 	assert_int_equal(qrt_sampler_get2d(&st, 0, NULL), QRT_EINVAL);
 	assert_null(qrt_sampler_plan(NULL));
 	/* index 2^32 - 1 with spp = 2^32, wherever the technique allows it */

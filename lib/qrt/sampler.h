@@ -107,7 +107,7 @@ typedef struct qrt_plan {
 		uint8_t group;           /**< ordering class (internal) */
 		uint16_t dim;            /**< first dimension, in plan order */
 		uint32_t vertex;         /**< the name's number (internal) */
-		uint32_t rank;           /**< position in plan order */
+		uint32_t rank;           /**< order within its class (internal) */
 		uint32_t seq;            /**< declaration order (internal) */
 	} effect[QRT_PLAN_MAX_EFFECTS];  /**< indexed by effect handle */
 	uint8_t order[QRT_PLAN_MAX_EFFECTS]; /**< handles in plan order */
@@ -313,8 +313,9 @@ QRT_API const qrt_plan *qrt_sampler_plan(const qrt_sampler *s);
 /* ---- one sample ---------------------------------------------------------------- */
 
 /**
- * The state of one pixel sample. Opaque; small, on the caller's stack or by
- * value; valid while its sampler is. Filled by qrt_sampler_start().
+ * The state of one pixel sample. Opaque; small (48 bytes on 64-bit
+ * targets), on the caller's stack or by value; valid while its sampler is.
+ * Filled by qrt_sampler_start().
  */
 typedef struct qrt_sample {
 	const qrt_sampler *s;
@@ -337,8 +338,8 @@ QRT_API int qrt_sampler_start(const qrt_sampler *s, qrt_sample *st, uint32_t x,
 /**
  * The raw values of an effect: out[0] (and out[1] for a 2D effect) get
  * 32-bit fractions u (the value is u / 2^32). Returns the effect's size (1
- * or 2), or QRT_EINVAL for st NULL, a state not started, or a handle not
- * in the sampler's plan (out untouched).
+ * or 2), or QRT_EINVAL for st or out NULL, a state with no sampler (zeroed,
+ * never started), or a handle not in the sampler's plan (out untouched).
  */
 QRT_API int qrt_sampler_get_u32(const qrt_sample *st, int effect, uint32_t out[2]);
 
