@@ -172,7 +172,7 @@ int main(void)
 		printf("| %-52s | %9.1f | %9s |\n", "2D Owen-scrambled, fast hash (qrt_sobol_owen2d_u32)", fast2d,
 		       "<= 15");
 		printf("| %-52s | %8.0fx | %9s |\n", "speed-up of the fast scramble", exact / fast2d, ">= 20x");
-		printf("| %-52s | %9.1f | %9s |\n", "2D, fast hash + padding shuffle (sampler sobol get2d)", sobol2d,
+		printf("| %-52s | %9.1f | %9s |\n", "2D, fast hash + padding (sampler sobol get2d)", sobol2d,
 		       "<= 15");
 		printf("| %-52s | %8.0fx | %9s |\n", "speed-up, sampler get2d", exact / sobol2d, "");
 		printf("| %-52s | %9.2f | %9s |\n", "plain, per dimension (qrt_sobol_fill_u32, 8 dims)", plain_fill, "<= 3");
