@@ -201,7 +201,10 @@ enum qrt_technique {
 	/** "pmj02": one PMJ02 set of 2^ceil(log2 spp) points built once per seed
 	 *  (qrt_pmj02), each (pixel, effect) taking a random digital shift (xor,
 	 *  which keeps the (0,m,2)-net and grid strata) and its own order of the
-	 *  points. spp <= 2^16. Padded. Needs scratch. */
+	 *  points within each octave [2^(k-1), 2^k) of sample indices, so every
+	 *  power-of-two prefix of a pixel's samples is a (0,m,2)-net. spp <= 2^16;
+	 *  building the set costs O(P^2) (about 7 s for 2^16 points). Padded.
+	 *  Needs scratch. */
 	QRT_TECH_PMJ02 = 4,
 	/** "cmj": Kensler's correlated multi-jittered pattern on the stratified
 	 *  grid, seeded per (pixel, effect), samples in a shuffled order; 1D
