@@ -171,8 +171,11 @@ static inline uint32_t qrti_stratum32(uint32_t j, uint64_t n, unsigned log2n, ui
  * A pseudo-random permutation of [0, n), n <= 2^32, chosen by key: a
  * bijective hash on the w = ceil(log2 n) low bits, walked until it falls
  * below n (it terminates because the hash permutes [0, 2^w) and x < n).
- * The rounds follow the shape of Kensler's permute() (Pixar TM 13-01):
- * add, multiply by odd, xor-shift, all masked to w bits.
+ * The rounds follow the shape of Kensler's permute() ("Correlated
+ * Multi-Jittered Sampling", Pixar TM 13-01, 2013), whose odd multipliers
+ * 0xe170893d, 0x0929eb3f and 0x6935fa69 they reuse: xor or add a key word,
+ * multiply by an odd number, xor-shift, all masked to w bits, each step a
+ * bijection of [0, 2^w).
  */
 static inline uint32_t qrti_permute32(uint32_t x, uint64_t n, unsigned w, uint64_t key)
 {
