@@ -134,9 +134,9 @@ int main(int argc, char **argv)
 {
 	uint64_t maxn = 4096;
 	static struct stat3 st[NPAT][NSIZES];
-	double *p = malloc(2 * 4096 * sizeof *p);
+	double *p;
 	size_t ss = qrt_discrepancy_star2d_scratch_size(4096);
-	void *s = malloc(ss);
+	void *s;
 	unsigned si, k, m;
 	const char *mname[3] = { "star", "edge", "L2-star" };
 	time_t t0 = time(NULL);
@@ -145,6 +145,8 @@ int main(int argc, char **argv)
 		fprintf(stderr, "usage: discrepancy-compare [MAX_N] (decimal)\n");
 		return 2;
 	}
+	p = malloc(2 * 4096 * sizeof *p);
+	s = malloc(ss);
 	if (!p || !s)
 		return 1;
 	for (si = 0; si < NSIZES && sizes[si] <= maxn; si++) {
