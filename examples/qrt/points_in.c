@@ -128,6 +128,8 @@ int points_read(const char *file, struct points *p)
 		}
 		if (rc)
 			break;
+		if (cnt == 0) /* only VT / FF: blank too (found by tests/fuzz/fuzz_points) */
+			continue;
 		if (p->d == 0) {
 			p->d = cnt;
 		} else if (cnt != p->d) {
