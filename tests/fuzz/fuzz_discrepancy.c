@@ -99,8 +99,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	int kind;
 	if (size < 2)
 		return 0;
-	n = 1 + data[0] % 24;
 	d = 1 + data[1] % 3;
+	n = 1 + data[0] % (d == 3 ? 10 : 24); /* the 3D brute force is O(n^4) */
 	p += 2;
 	for (i = 0; i < n * d; i++)
 		pts[i] = coord(&p, end);

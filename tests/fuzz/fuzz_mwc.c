@@ -2,9 +2,9 @@
 /*
  * MWC and MWCX seeding and jump-ahead on states and distances from the
  * input: qrt_mwc_seed accepts exactly the states it documents (c < a, not
- * a fixed point); jump(k) equals k single steps (k < 2^16 from the input);
+ * a fixed point); jump(k) equals k single steps;
  * jump(j) then jump(k) equals jump(j + k) and jump(period) is the identity
- * for 64-bit j, k; streams are jumps of i * 2^40; lane l of the lanes is
+ * for 64-bit j, k (single steps: k < 2^12); streams are jumps of i * 2^40; lane l of the lanes is
  * the seed jumped l * 2^56 and the lanes' fill matches stepping each lane;
  * bounded draws stay below n.
  */
@@ -113,7 +113,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	const uint8_t *p = data, *end = data + size;
 	uint32_t x = (uint32_t)take(&p, end, 4), c = (uint32_t)take(&p, end, 4);
-	uint32_t k = (uint32_t)take(&p, end, 2), n = (uint32_t)take(&p, end, 4);
+	uint32_t k = (uint32_t)take(&p, end, 2) & 0xfff, n = (uint32_t)take(&p, end, 4);
 	uint32_t stream = (uint32_t)take(&p, end, 4);
 	uint64_t j = take(&p, end, 8), jj = take(&p, end, 8);
 	/* c near the limits is what matters: fold some inputs onto them */

@@ -85,17 +85,25 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		size_t need = qrt_sp90b_scratch_size(est, n, b);
 		double h = -1;
 		int rc;
+		/* MultiMMC and LZ78Y take less than their full size (smaller
+		 * tables, the same estimate while they do not fill up): 64 KiB
+		 * keeps a run fast and reaches their table-full paths */
+		int small = est == QRT_SP90B_MULTI_MMC || est == QRT_SP90B_LZ78Y;
+		if (small && need > 65536)
+			need = 65536;
 		if (need > sizeof scratch)
 			continue;
 		if (b != bits) /* binary estimators on the low bit */
 			for (i = 0; i < n; i++)
 				s[i] &= 1;
-		rc = qrt_sp90b_estimate(est, s, n, b, scratch, sizeof scratch, &h);
+		/* exactly the size asked for: the hash-table estimators use (and
+		 * clear) all they are given */
+		rc = qrt_sp90b_estimate(est, s, n, b, scratch, need, &h);
 		if (rc == 0 && !(h >= 0 && h <= b)) {
 			fprintf(stderr, "estimator %d: h = %.17g for %u bits\n", est, h, b);
 			abort();
 		}
-		if (rc != 0 && rc != QRT_ERANGE)
+		if (rc != 0 && rc != QRT_ERANGE && !(small && rc == QRT_ENOSPC))
 			abort();
 		if (b != bits)
 			for (i = 0; i < n; i++)
