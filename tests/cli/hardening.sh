@@ -62,6 +62,13 @@ printf '\0000.5 0.5\n' > "$T/nul-first"
 expect 2 "nul-first:1: NUL byte" $QRT discrepancy star "$T/nul-first"
 printf '0.5 0.5\n# comment\000\n' > "$T/nul-comment"
 expect 2 "nul-comment:2: NUL byte" $QRT discrepancy star "$T/nul-comment"
+# a line of only VT / FF is blank like an empty one (tests/fuzz/fuzz_points
+# found it read as a point with no coordinates)
+printf '\v\n0.1 0.2\n\f \v\n0.3 0.4\n0.7 0.9\n' > "$T/vt"
+n=$((n + 1))
+got=$($QRT discrepancy star "$T/vt" 2>&1) || bad "star of the VT/FF file: $got"
+lf=$($QRT discrepancy star "$T/lf")
+[ "$got" = "$lf" ] || bad "VT/FF file: star $got, the LF file gives $lf"
 # a long line (the reader grows its buffer): 400 coordinates of 0.5
 awk 'BEGIN { for (i = 0; i < 400; i++) printf "0.5%s", i < 399 ? " " : "\r\n" }' > "$T/long"
 tr -d '\r' < "$T/long" > "$T/long-lf"
