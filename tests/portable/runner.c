@@ -14,6 +14,12 @@
 #define PRT_MODULES(X) \
 	X(mwc) \
 	X(mwcx) \
+	X(sha256) \
+	X(health) \
+	X(radical) \
+	X(sobol) \
+	X(poisson) \
+	X(discrepancy) \
 	X(sampler)
 
 #define PRT_DECLARE(name) void prt_kat_##name(void);
