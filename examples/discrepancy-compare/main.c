@@ -14,6 +14,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "common/tool.h"
 #include "qrt/qrt.h"
 #include "qrt/discrepancy.h"
 #include "qrt/optimized.h"
@@ -141,7 +142,7 @@ static int make(int k, double *p, size_t n, uint64_t seed)
 /* The edge discrepancy of the optimized pattern of each large N against the
  * best of 100 seeds of each randomized pattern that is competitive there
  * (and Hammersley), all measured by qrt_discrepancy_edge_topo. */
-static void margins(double *p, void *s, size_t ss, size_t maxn)
+static void margins(double *p, void *s, size_t ss, uint64_t maxn)
 {
 	static const size_t mn[] = { 256, 1024, 4096 };
 	static const int others[] = { P_SOBOL, P_PMJ02, P_CMJ, P_JITTER, P_HAMMERSLEY };
@@ -193,17 +194,24 @@ struct stat3 {
 
 int main(int argc, char **argv)
 {
-	size_t maxn = argc > 1 ? (size_t)atol(argv[1]) : 4096;
+	uint64_t maxn = 4096;
 	static struct stat3 st[NPAT][NSIZES];
-	double *p = malloc(2 * 4096 * sizeof *p);
+	double *p;
 	size_t ss = qrt_discrepancy_star2d_scratch_size(4096) >
 			    qrt_discrepancy_edge_topo_scratch_size(4096)
 		    ? qrt_discrepancy_star2d_scratch_size(4096)
 		    : qrt_discrepancy_edge_topo_scratch_size(4096);
-	void *s = malloc(ss);
+	void *s;
 	unsigned si, k, m;
 	const char *mname[3] = { "star", "edge", "L2-star" };
 	time_t t0 = time(NULL);
+	tool_begin("discrepancy-compare");
+	if (argc > 1 && tool_parse_u64(argv[1], TOOL_DEC, &maxn)) {
+		fprintf(stderr, "usage: discrepancy-compare [MAX_N] (decimal)\n");
+		return 2;
+	}
+	p = malloc(2 * 4096 * sizeof *p);
+	s = malloc(ss);
 	if (!p || !s)
 		return 1;
 	for (si = 0; si < NSIZES && sizes[si] <= maxn; si++) {

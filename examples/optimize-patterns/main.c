@@ -29,6 +29,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "common/tool.h"
 #include "qrt/qrt.h"
 #include "qrt/discrepancy.h"
 #include "qrt/optimize.h"
@@ -518,12 +519,20 @@ static int baseline(size_t n, unsigned seeds)
 
 int main(int argc, char **argv)
 {
-	if (argc >= 3 && !strcmp(argv[1], "tables"))
-		return tables(argv[2], argc > 3 ? atof(argv[3]) : 1.0);
-	if (argc >= 3 && !strcmp(argv[1], "cost"))
-		return cost(argv[2], argc > 3 ? atof(argv[3]) : 1.0);
-	if (argc >= 3 && !strcmp(argv[1], "baseline"))
-		return baseline((size_t)atol(argv[2]), argc > 3 ? (unsigned)atoi(argv[3]) : 100);
+	double scale = 1.0;
+	uint64_t n = 0, seeds = 100;
+	tool_begin("optimize-patterns");
+	if (argc >= 3 && !strcmp(argv[1], "tables") &&
+	    (argc <= 3 || (!tool_parse_double(argv[3], &scale) && scale > 0)))
+		return tables(argv[2], scale);
+	if (argc >= 3 && !strcmp(argv[1], "cost") &&
+	    (argc <= 3 || (!tool_parse_double(argv[3], &scale) && scale > 0)))
+		return cost(argv[2], scale);
+	if (argc >= 3 && !strcmp(argv[1], "baseline") && !tool_parse_u64(argv[2], TOOL_DEC, &n) &&
+	    n >= 2 && n <= QRT_PMJ02_MAX_POINTS &&
+	    (argc <= 3 || (!tool_parse_u64(argv[3], TOOL_DEC, &seeds) && seeds >= 1 &&
+			   seeds <= 100000)))
+		return baseline((size_t)n, (unsigned)seeds);
 	fprintf(stderr, "usage: optimize-patterns tables OUT.c [SCALE] | cost DATA [SCALE] | "
 			"baseline N [SEEDS]\n");
 	return 2;

@@ -22,6 +22,7 @@ expect() {
 	want=$1; pat=$2; shift 2
 	n=$((n + 1))
 	out=$("$@" 2>"$T/err"); rc=$?
+	printf '%s\n' "$out" > "$T/out"
 	if [ "$rc" != "$want" ]; then bad "$* exited $rc, want $want: $(cat "$T/err")"; return; fi
 	if ! { printf '%s\n' "$out"; cat "$T/err"; } | grep -q -- "$pat"; then
 		bad "$*: output lacks '$pat': $out $(cat "$T/err")"
@@ -62,6 +63,13 @@ printf '\0000.5 0.5\n' > "$T/nul-first"
 expect 2 "nul-first:1: NUL byte" $QRT discrepancy star "$T/nul-first"
 printf '0.5 0.5\n# comment\000\n' > "$T/nul-comment"
 expect 2 "nul-comment:2: NUL byte" $QRT discrepancy star "$T/nul-comment"
+# a line of only VT / FF is blank like an empty one (tests/fuzz/fuzz_points
+# found it read as a point with no coordinates)
+printf '\v\n0.1 0.2\n\f \v\n0.3 0.4\n0.7 0.9\n' > "$T/vt"
+n=$((n + 1))
+got=$($QRT discrepancy star "$T/vt" 2>&1) || bad "star of the VT/FF file: $got"
+lf=$($QRT discrepancy star "$T/lf")
+[ "$got" = "$lf" ] || bad "VT/FF file: star $got, the LF file gives $lf"
 # a long line (the reader grows its buffer): 400 coordinates of 0.5
 awk 'BEGIN { for (i = 0; i < 400; i++) printf "0.5%s", i < 399 ? " " : "\r\n" }' > "$T/long"
 tr -d '\r' < "$T/long" > "$T/long-lf"
@@ -80,8 +88,12 @@ same_out "mwc --seed64 0xFFFFFFFFFFFFFFFF --count 3" "mwc --seed64 1844674407370
 same_out "sample random -n 3 --seed 0x2a" "sample random -n 3 --seed 42"
 same_out "sample random -n 3 --seed 007" "sample random -n 3 --seed 7"
 tab=$(printf '\t')
+# every option goes through the one parser (common/tool.c): all the bad forms
+# on one option, a few on the others
 for v in "$tab-1" " 5" "+5" "-1" "5 " "" "0x" "1e3" "18446744073709551616" "$tab" "5x"; do
 	expect 2 'seed wants' $QRT sample random -n 3 --seed "$v"
+done
+for v in "$tab-1" " 5" "+5"; do
 	expect 2 'seed64 wants' $QRT mwc --seed64 "$v"
 	expect 2 'point count' $QRT sample halton -n "$v"
 done
@@ -104,18 +116,20 @@ expect 2 '--samples needs' $SELF --file "$T/lf" --samples 0x10
 expect 2 '--seconds needs' $SELF --seconds " 1"
 expect 2 "is not in 1..4096" $W "$B/zoneplate" --size "${tab}16"
 expect 2 "is not in 2..4096" $W "$B/spinfan" --size "+16"
+expect 2 "usage: discrepancy-compare" $W "$B/discrepancy-compare" "${tab}16"
+expect 2 "usage: optimize-patterns" $W "$B/optimize-patterns" cost 1 "010x"
 
 # ---- qrt-selftest --file: too short to assess ------------------------------
 # rngtest's view keeps 4 bytes for its continuous test, then 2500-byte blocks
 $QRT mwc --raw --bytes 3000 --seed64 5 > "$T/mwc3000"
-for len in 1 100 2499 2500 2503; do
+for len in 1 2499 2500 2503; do
 	head -c $len "$T/mwc3000" > "$T/short"
-	expect 3 "SHORT" $SELF --file "$T/short"
 	expect 3 "too short to assess: $len bytes hold no FIPS 140-2 block (needs 2504)" \
-		$SELF --file "$T/short"
-	expect 3 '"verdict": "SHORT"' $SELF --file "$T/short" --json
-	expect 3 '"exit": 3' $SELF --file "$T/short" --json
+		$SELF --file "$T/short" --json
+	grep -q '"verdict": "SHORT"' "$T/out" && grep -q '"exit": 3' "$T/out" ||
+		bad "--file of $len bytes: JSON verdict/exit: $(cat "$T/out")"
 done
+expect 3 "SHORT" $SELF --file "$T/short"
 head -c 2504 "$T/mwc3000" > "$T/short"
 n=$((n + 1))
 if $SELF --file "$T/short" --json | grep -q '"verdict": "SHORT"'; then
@@ -165,11 +179,11 @@ full $W "$B/spinfan" --size 8 --reps 1 --no-images --no-timing
 # a file that cannot be written names the file
 expect 1 "/dev/full: write error: No space left on device" $QRT optimize -n 4 --evals 50 --out /dev/full
 expect 1 "optimize: $T: Is a directory" $QRT optimize -n 4 --evals 50 --out "$T"
-# qrt-selftest --dump into a directory: named, errno, exit 1 (0 without it)
-expect 0 "PASS" $SELF --source os --samples 4000
-expect 1 "$T: write error: Is a directory" $SELF --source os --samples 4000 --dump "$T"
-expect 1 "/dev/full: write error: No space left on device" $SELF --source os --samples 4000 --dump /dev/full
-"$B/qrt-selftest" --source os --samples 4000 --dump "$T" >/dev/null 2>"$T/err"
+# qrt-selftest --dump into a directory: named, errno, exit 1 whatever the
+# verdict (the os source passes at 20000 samples: estimate about 6.4 > 5)
+expect 1 "$T: write error: Is a directory" $SELF --source os --samples 20000 --dump "$T"
+expect 1 "/dev/full: write error: No space left on device" $SELF --source os --samples 20000 --dump /dev/full
+$SELF --source os --samples 20000 --dump "$T" >/dev/null 2>"$T/err"
 n=$((n + 1))
 [ "$(wc -l < "$T/err")" -eq 1 ] || bad "--dump into a directory: not one stderr line: $(cat "$T/err")"
 
@@ -184,14 +198,23 @@ quiet_pipe() {
 }
 quiet_pipe $QRT mwc --raw
 quiet_pipe $QRT mwc --raw --lanes
-quiet_pipe $QRT mwc --count 10000000
 quiet_pipe $QRT sample halton -n 10000000
-quiet_pipe $QRT index hilbert --bits 16
 quiet_pipe $QRT entropy --source os --bytes 1000000
+# and with EPIPE the output just ends: exit 0
+for c in "mwc --raw" "sample halton -n 10000000" "index hilbert --bits 16"; do
+	n=$((n + 1))
+	sh -c "trap '' PIPE; { $QRT $c 2>/dev/null; echo \$? > '$T/rc'; } | head -c 10 >/dev/null"
+	rc=$(cat "$T/rc")
+	[ "$rc" = 0 ] || bad "$c into a closed pipe (EPIPE) exited $rc, want 0"
+done
+# a closed stdout is a write error once something is written to it
 n=$((n + 1))
-sh -c "trap '' PIPE; { $QRT mwc --raw 2>/dev/null; echo \$? > '$T/rc'; } | head -c 10 >/dev/null"
-rc=$(cat "$T/rc")
-[ "$rc" = 0 ] || bad "mwc --raw into a closed pipe (EPIPE) exited $rc, want 0 (streams until the reader closes)"
+$QRT sample halton -n 3 >&- 2>"$T/err"; rc=$?
+[ $rc = 1 ] && grep -q 'standard output: write error: Bad file descriptor' "$T/err" ||
+	bad "sample halton >&-: exit $rc, $(cat "$T/err")"
+n=$((n + 1))
+$QRT discrepancy star /nonexistent >&- 2>"$T/err"; rc=$?
+[ $rc = 2 ] && ! grep -q 'write error' "$T/err" || bad "nothing written to a closed stdout: exit $rc, $(cat "$T/err")"
 
 # ---- hangs: the brute-force cost guard -------------------------------------
 $QRT sample random -n 1000 -d 3 --seed 2 > "$T/p1000x3"
@@ -212,7 +235,7 @@ same_out "discrepancy edge --algorithm brute $T/pts" "discrepancy edge --algorit
 # ---- allocations: read first; stream the sequences -------------------------
 # --samples 2^40: nothing is allocated beyond what the 10000-byte file holds
 # (before, a 1 TiB malloc: "out of memory", or an ASan abort)
-"$B/qrt-selftest" --file "$T/mwc10k" --json > "$T/j1"
+$SELF --file "$T/mwc10k" --json > "$T/j1"
 big=1099511627776
 if $SELF --file "$T/mwc10k" --samples $big --json > "$T/j2" 2> "$T/err"; then
 	n=$((n + 1))

@@ -19,7 +19,8 @@
 	X(radical) \
 	X(sobol) \
 	X(poisson) \
-	X(discrepancy)
+	X(discrepancy) \
+	X(sampler)
 
 #define PRT_DECLARE(name) void prt_kat_##name(void);
 PRT_MODULES(PRT_DECLARE)
