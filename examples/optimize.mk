@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: MIT
 # Optimized patterns (examples/optimize-patterns): regenerate the shipped
-# tables (about an hour of CPU at OPT_SCALE=1), and plot the edge
+# tables (about 35 minutes of CPU at OPT_SCALE=1), and plot the edge
 # discrepancy reached against optimizer time for N = 256, 1024, 4096
-# (about 35 minutes at OPT_COST_SCALE=1). Both run under nice.
+# (about 20 minutes at OPT_COST_SCALE=1, most of it for N = 4096 and the
+# 100-seed references). Both run under nice.
 OPT_SCALE ?= 1
 OPT_COST_SCALE ?= 1
 DEB_PACKAGES += gnuplot-nox

@@ -213,10 +213,11 @@ static void nelder_mead(size_t n, double seconds, uint64_t seed, double *out,
 
 #define NT 7
 static const size_t sizes[NT] = { 4, 8, 16, 64, 256, 1024, 4096 };
-/* seconds per restart, restarts, Nelder-Mead seconds (0: none) */
-static const double secs[NT] = { 5, 10, 20, 60, 120, 300, 1200 };
+/* CPU seconds per restart, restarts, Nelder-Mead seconds (0: none): about
+ * 32 minutes in all */
+static const double secs[NT] = { 3, 5, 10, 30, 60, 150, 600 };
 static const unsigned restarts[NT] = { 3, 3, 3, 2, 2, 2, 2 };
-static const double nm_secs[NT] = { 10, 20, 60, 0, 0, 0, 0 };
+static const double nm_secs[NT] = { 10, 20, 30, 0, 0, 0, 0 };
 
 static unsigned start_seeds(size_t n)
 {
@@ -421,7 +422,7 @@ static void record_ratio(void *ctx, const struct qrt_opt_local_status *st)
 static int cost(const char *data, double scale)
 {
 	static const size_t cn[3] = { 256, 1024, 4096 };
-	static const double cs[3] = { 120, 300, 1200 };
+	static const double cs[3] = { 60, 150, 600 };
 	struct trace_ratio tr[3];
 	double start_v[3];
 	const char *which[3];

@@ -191,12 +191,18 @@ static double time_run(enum alg a, size_t n, double *v)
 }
 
 /* The largest N measured to run within `limit` seconds: N grows by
- * 2^(1/4) from `from` until a run takes longer. */
-static void ten_seconds(enum alg a, size_t from, double limit)
+ * 2^(1/4) from `from` until a run takes longer (or N would pass `top`,
+ * the points there are). */
+static void ten_seconds(enum alg a, size_t from, size_t top, double limit)
 {
 	size_t n = from, ok_n = 0;
 	double ok_t = 0, t = 0, v = 0;
 	for (;;) {
+		if (n > top) {
+			printf("| %s | largest N in %.0f s (measured) | over %zu | | %zu took %.3f s |\n",
+			       names[a], limit, ok_n, ok_n, ok_t);
+			return;
+		}
 		t = time_run(a, n, &v);
 		printf("| %s | 10 s search | %zu | %.3f | %.6g |\n", names[a], n, t, v);
 		fflush(stdout);
@@ -286,11 +292,13 @@ int main(void)
 	}
 	if (ten > 0) {
 		printf("\n| algorithm | search | N | time (s) | value |\n|---|---|---|---|---|\n");
-		ten_seconds(EDGE_TOPO, 8192, ten);
-		ten_seconds(EDGE_SWEEP, 2048, ten);
-		ten_seconds(STAR3D, 4096, ten);
-		ten_seconds(STAR3D_SOBOL, 2048, ten);
-		ten_seconds(STAR2D_FAST, 1 << 19, ten);
+		/* starts chosen so that the goals of issue 14 are among the
+		 * sizes run: 20000 for the edge sweep, 10000 for 3D */
+		ten_seconds(EDGE_TOPO, 5000, NMAX / 4, ten);
+		ten_seconds(EDGE_SWEEP, 2500, NMAX / 4, ten);
+		ten_seconds(STAR3D, 5000, NMAX / 4, ten);
+		ten_seconds(STAR3D_SOBOL, 2500, NMAX / 4, ten);
+		ten_seconds(STAR2D_FAST, 1 << 19, NMAX, ten);
 	}
 	free(pts);
 	free(sob);
