@@ -33,6 +33,7 @@
 
 #include "qrt/qrt.h"
 #include "qrt/discrepancy.h"
+#include "discrepancy/qrti_discrepancy.h"
 
 static double cpu_ns(void)
 {
@@ -125,7 +126,21 @@ static const char *order[NALG] = {
 	"N^2", "N^2", "N^2", "N^2"
 };
 
-static double *sob; /* Owen-scrambled Sobol' points in 3D */
+static double *sob;     /* Owen-scrambled Sobol' points in 3D */
+static uint64_t swept;  /* slabs the last 3D sweep swept */
+
+/* The value column: the discrepancy, and for the 3D sweep how many of its
+ * at most 2N + 1 slabs it swept. */
+static const char *shown(enum alg a, size_t n, double v)
+{
+	static char buf[96];
+	if (a == STAR3D || a == STAR3D_SOBOL)
+		snprintf(buf, sizeof buf, "%.6g (%llu of %zu slabs swept)", v,
+			 (unsigned long long)swept, 2 * n + 1);
+	else
+		snprintf(buf, sizeof buf, "%.6g", v);
+	return buf;
+}
 
 static double star_ta(const double *p, size_t n, unsigned d)
 {
@@ -154,8 +169,7 @@ static double run(enum alg a, size_t n)
 		break;
 	case STAR3D:
 	case STAR3D_SOBOL:
-		qrt_discrepancy_star3d(a == STAR3D ? pts : sob, n, scratch,
-				       qrt_discrepancy_star3d_scratch_size(n), &v);
+		qrti_star3d(a == STAR3D ? pts : sob, n, scratch, &v, &swept);
 		break;
 	case STAR3D_BRUTE:
 		qrt_discrepancy_star_brute(pts, n, 3, &v);
@@ -204,7 +218,7 @@ static void ten_seconds(enum alg a, size_t from, size_t top, double limit)
 			return;
 		}
 		t = time_run(a, n, &v);
-		printf("| %s | 10 s search | %zu | %.3f | %.6g |\n", names[a], n, t, v);
+		printf("| %s | 10 s search | %zu | %.3f | %s |\n", names[a], n, t, shown(a, n, v));
 		fflush(stdout);
 		if (t > limit)
 			break;
@@ -264,7 +278,7 @@ int main(void)
 				if (dt < t)
 					t = dt;
 			}
-			printf("| %s | %s | %zu | %.6f | %.6g |\n", names[a], order[a], n, t, v);
+			printf("| %s | %s | %zu | %.6f | %s |\n", names[a], order[a], n, t, shown(a, n, v));
 			fflush(stdout);
 			last_n = n;
 			if (t > 1e-3) {
