@@ -314,6 +314,19 @@ int main(void)
 		ten_seconds(STAR3D_SOBOL, 2500, NMAX / 4, ten);
 		ten_seconds(STAR2D_FAST, 1 << 19, NMAX, ten);
 	}
+	/* the 3D goals of issue 14: 1000 points within 1 s, 10000 within a
+	 * minute, on uniform and on Sobol' points */
+	printf("\n| algorithm | goal | N | time (s) | value |\n|---|---|---|---|---|\n");
+	for (a = STAR3D; a <= STAR3D_SOBOL; a++) {
+		size_t goal[2] = { 1000, 10000 };
+		int k;
+		for (k = 0; k < 2; k++) {
+			double v, t = time_run((enum alg)a, goal[k], &v);
+			printf("| %s | %s | %zu | %.3f | %s |\n", names[a], k ? "1 minute" : "1 s",
+			       goal[k], t, shown((enum alg)a, goal[k], v));
+			fflush(stdout);
+		}
+	}
 	free(pts);
 	free(sob);
 	free(scratch);
