@@ -97,7 +97,7 @@ $QRT sample optimized -n 16 > "$T/s16" || bad "sample optimized -n 16"
 [ "$(wc -l < "$T/s16")" = 16 ] || bad "sample optimized -n 16: not 16 lines"
 v=$($QRT discrepancy edge "$T/s16") || bad "edge of the optimized table"
 awk -v v="$v" 'BEGIN { exit !(v > 0 && v < 0.15) }' || bad "optimized 16 edge $v"
-expect 2 'no table for -n 5; there are 4 8 16 64 256' $QRT sample optimized -n 5
+expect 2 'no table for -n 5; there are 4 8 16 64 256 1024 4096' $QRT sample optimized -n 5
 
 [ $fail = 0 ] && echo "discrepancy cli: all checks passed"
 exit $fail
