@@ -60,6 +60,7 @@ PLATFORM_CFLAGS :=
 PLATFORM_PC_PRIVATE :=
 TEST_EXTRA_LIBS :=
 TOOL_LIBS :=
+NOT_TOOLS :=
 CHECK_EXTRA :=
 BENCH_EXTRA :=
 # Each area keeps its own make fragment (NAME.mk): platform backends, cross
@@ -79,8 +80,10 @@ include $(FRAGMENTS)
 LIB_OBJS := $(patsubst %.c,$(B)/obj/%.o,$(LIB_SRCS) $(PLATFORM_SRCS))
 PIC_OBJS := $(patsubst %.c,$(B)/pic/%.o,$(LIB_SRCS) $(PLATFORM_SRCS))
 
-# Every directory examples/NAME/ is one program, built from its .c files.
-TOOLS := $(notdir $(patsubst %/,%,$(sort $(dir $(wildcard examples/*/*.c)))))
+# Every directory examples/NAME/ is one program, built from its .c files,
+# except code that programs share (a fragment adds its folder to NOT_TOOLS
+# and the programs' objects as prerequisites).
+TOOLS := $(filter-out $(NOT_TOOLS),$(notdir $(patsubst %/,%,$(sort $(dir $(wildcard examples/*/*.c))))))
 TOOL_BINS := $(addprefix $(B)/,$(addsuffix $(EXE),$(TOOLS)))
 # Installed tools (the others are experiments run from the tree).
 INSTALL_TOOLS := qrt $(filter qrt-selftest,$(TOOLS))
@@ -137,11 +140,12 @@ $(B)/tobj/%.o: %.c
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(TOOL_CFLAGS) $(CFLAGS) -Iexamples -Itests -MMD -MP -c $< -o $@
 
-# Tests: tests/test_NAME.c (+ tests/common/*.c) -> $(B)/tests/test_NAME
+# Tests: tests/test_NAME.c (+ tests/common/*.c, + any objects a fragment
+# adds as prerequisites) -> $(B)/tests/test_NAME
 TEST_COMMON_OBJS := $(patsubst %.c,$(B)/tobj/%.o,$(TEST_COMMON))
 $(B)/tests/%$(EXE): $(B)/tobj/tests/%.o $(TEST_COMMON_OBJS) $(B)/libqrt.a
 	@mkdir -p $(@D)
-	$(CC) $(QRT_LDFLAGS) $(LDFLAGS) -o $@ $< $(TEST_COMMON_OBJS) $(B)/libqrt.a $(TEST_LIBS) $(TEST_EXTRA_LIBS) $(PLATFORM_LIBS) -lm
+	$(CC) $(QRT_LDFLAGS) $(LDFLAGS) -o $@ $(filter %.o,$^) $(B)/libqrt.a $(TEST_LIBS) $(TEST_EXTRA_LIBS) $(PLATFORM_LIBS) -lm
 
 $(B)/bench/%$(EXE): $(B)/tobj/tests/bench/%.o $(B)/libqrt.a
 	@mkdir -p $(@D)

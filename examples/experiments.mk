@@ -10,6 +10,12 @@
 EXP_OUT := $(B)/experiments
 EXP_BINS := $(B)/zoneplate$(EXE) $(B)/spinfan$(EXE)
 
+# examples/scenes/ is the code both programs and tests/test_experiments.c
+# share (scenes, references, per-pixel samplers, reports): not a program.
+NOT_TOOLS += scenes
+SCENE_OBJS := $(patsubst %.c,$(B)/tobj/%.o,$(sort $(wildcard examples/scenes/*.c)))
+$(EXP_BINS) $(B)/tests/test_experiments$(EXE): $(SCENE_OBJS)
+
 .PHONY: experiments experiments-small
 experiments: $(EXP_BINS)
 	@mkdir -p $(EXP_OUT)

@@ -379,33 +379,33 @@ static void fan_bad_scenes(void **state)
 
 /* ---- samplers: exactly the scene's dimensions --------------------------------- */
 
-static const exp_tech all_techs[] = {
-	{ "random", EXP_RANDOM, 0, 0 },         { "jittered", EXP_JITTER, 0, 0 },
-	{ "poisson", EXP_POISSON, 0, 0 },       { "bestcand", EXP_BESTCAND, 0, 0 },
-	{ "cmj", EXP_CMJ, 0, 0 },               { "hammersley", EXP_HAMMERSLEY, 0, 0 },
-	{ "qs-hilbert", EXP_QS, QRT_MAP_HILBERT, QRT_SCRAMBLE_NONE },
-	{ "qs-xor", EXP_QS, QRT_MAP_XOR, QRT_SCRAMBLE_NONE },
-	{ "qs-xor-owen", EXP_QS, QRT_MAP_XOR, QRT_SCRAMBLE_OWEN },
-	{ "poisson-torus", EXP_POISSON_TORUS, 0, 0 },
+static const pixel_tech all_techs[] = {
+	{ "random", TECH_RANDOM, 0, 0 },         { "jittered", TECH_JITTER, 0, 0 },
+	{ "poisson", TECH_POISSON, 0, 0 },       { "bestcand", TECH_BESTCAND, 0, 0 },
+	{ "cmj", TECH_CMJ, 0, 0 },               { "hammersley", TECH_HAMMERSLEY, 0, 0 },
+	{ "qs-hilbert", TECH_QS, QRT_MAP_HILBERT, QRT_SCRAMBLE_NONE },
+	{ "qs-xor", TECH_QS, QRT_MAP_XOR, QRT_SCRAMBLE_NONE },
+	{ "qs-xor-owen", TECH_QS, QRT_MAP_XOR, QRT_SCRAMBLE_OWEN },
+	{ "poisson-torus", TECH_POISSON_TORUS, 0, 0 },
 };
 
 static void check_dims(unsigned dims)
 {
 	size_t t;
 	for (t = 0; t < N_OF(all_techs); t++) {
-		exp_sampler S;
-		size_t bytes = exp_sampler_scratch_size(&all_techs[t], 16), i;
+		pixel_sampler S;
+		size_t bytes = pixel_sampler_scratch_size(&all_techs[t], 16), i;
 		void *scratch = malloc(bytes ? bytes : 1);
-		double buf[16 * EXP_MAX_DIMS + 8];
+		double buf[16 * PIXEL_MAX_DIMS + 8];
 		uint32_t px;
 		assert_non_null(scratch);
-		assert_int_equal(exp_sampler_init(&S, &all_techs[t], dims, 16, 7, NULL, scratch,
+		assert_int_equal(pixel_sampler_init(&S, &all_techs[t], dims, 16, 7, NULL, scratch,
 						  bytes), 0);
 		assert_int_equal(S.dims, dims);
 		for (px = 0; px < 50; px++) {
 			for (i = 0; i < N_OF(buf); i++)
 				buf[i] = -7.0;
-			assert_int_equal(exp_sampler_pixel(&S, px, 3, buf), 0);
+			assert_int_equal(pixel_sampler_fill(&S, px, 3, buf), 0);
 			for (i = 0; i < 16 * dims; i++)
 				assert_true(buf[i] >= 0.0 && buf[i] < 1.0);
 			for (; i < N_OF(buf); i++)
@@ -436,51 +436,51 @@ static void scenes_ask_only_what_they_need(void **state)
  * every cell of the 4 x 4 grid; QS time is the base-2 radical inverse. */
 static void sampler_structure(void **state)
 {
-	const exp_tech *ts[] = { &all_techs[1], &all_techs[6], &all_techs[7] };
+	const pixel_tech *ts[] = { &all_techs[1], &all_techs[6], &all_techs[7] };
 	size_t t;
 	(void)state;
 	for (t = 0; t < N_OF(ts); t++) {
-		exp_sampler S;
+		pixel_sampler S;
 		double buf[16 * 3];
 		int seen[16] = { 0 }, i;
-		assert_int_equal(exp_sampler_init(&S, ts[t], 3, 16, 11, NULL, NULL, 0), 0);
-		assert_int_equal(exp_sampler_pixel(&S, 5, 9, buf), 0);
+		assert_int_equal(pixel_sampler_init(&S, ts[t], 3, 16, 11, NULL, NULL, 0), 0);
+		assert_int_equal(pixel_sampler_fill(&S, 5, 9, buf), 0);
 		for (i = 0; i < 16; i++)
 			seen[(int)(buf[3 * i] * 4) + 4 * (int)(buf[3 * i + 1] * 4)]++;
 		for (i = 0; i < 16; i++)
 			assert_int_equal(seen[i], 1);
-		if (ts[t]->kind == EXP_QS)
+		if (ts[t]->kind == TECH_QS)
 			for (i = 0; i < 16; i++)
 				assert_true(buf[3 * i + 2] == qrt_radical_inverse(0, (uint64_t)i));
 	}
 	{
-		exp_sampler S;
-		assert_int_equal(exp_sampler_init(&S, &all_techs[1], 3, 15, 1, NULL, NULL, 0),
+		pixel_sampler S;
+		assert_int_equal(pixel_sampler_init(&S, &all_techs[1], 3, 15, 1, NULL, NULL, 0),
 				 QRT_EINVAL);
-		assert_int_equal(exp_sampler_init(&S, &all_techs[0], 1, 16, 1, NULL, NULL, 0),
+		assert_int_equal(pixel_sampler_init(&S, &all_techs[0], 1, 16, 1, NULL, NULL, 0),
 				 QRT_EINVAL);
-		assert_int_equal(exp_sampler_init(&S, &all_techs[0], 2, 0, 1, NULL, NULL, 0),
+		assert_int_equal(pixel_sampler_init(&S, &all_techs[0], 2, 0, 1, NULL, NULL, 0),
 				 QRT_EINVAL);
-		assert_int_equal(exp_sampler_init(&S, &all_techs[2], 2, 16, 1, NULL, NULL, 0),
+		assert_int_equal(pixel_sampler_init(&S, &all_techs[2], 2, 16, 1, NULL, NULL, 0),
 				 QRT_ENOSPC);
 	}
 	{
 		/* a fixed table is used as given, and must lie in [0,1)^2 */
-		const exp_tech tab = { "table", EXP_TABLE, 0, 0 };
+		const pixel_tech tab = { "table", TECH_TABLE, 0, 0 };
 		double pts[8] = { 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8 }, out[8];
-		exp_sampler S;
+		pixel_sampler S;
 		int i;
-		assert_int_equal(exp_sampler_init(&S, &tab, 2, 4, 1, NULL, NULL, 0), QRT_EINVAL);
-		assert_int_equal(exp_sampler_init(&S, &tab, 2, 4, 1, pts, NULL, 0), 0);
-		assert_int_equal(exp_sampler_pixel(&S, 9, 9, out), 0);
+		assert_int_equal(pixel_sampler_init(&S, &tab, 2, 4, 1, NULL, NULL, 0), QRT_EINVAL);
+		assert_int_equal(pixel_sampler_init(&S, &tab, 2, 4, 1, pts, NULL, 0), 0);
+		assert_int_equal(pixel_sampler_fill(&S, 9, 9, out), 0);
 		for (i = 0; i < 8; i++)
 			assert_true(out[i] == pts[i]);
 		pts[5] = 1.0;
-		assert_int_equal(exp_sampler_init(&S, &tab, 2, 4, 1, pts, NULL, 0), QRT_EINVAL);
+		assert_int_equal(pixel_sampler_init(&S, &tab, 2, 4, 1, pts, NULL, 0), QRT_EINVAL);
 		pts[5] = -0.0;
-		assert_int_equal(exp_sampler_init(&S, &tab, 2, 4, 1, pts, NULL, 0), 0);
+		assert_int_equal(pixel_sampler_init(&S, &tab, 2, 4, 1, pts, NULL, 0), 0);
 		pts[5] = NAN;
-		assert_int_equal(exp_sampler_init(&S, &tab, 2, 4, 1, pts, NULL, 0), QRT_EINVAL);
+		assert_int_equal(pixel_sampler_init(&S, &tab, 2, 4, 1, pts, NULL, 0), QRT_EINVAL);
 	}
 }
 

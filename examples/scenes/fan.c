@@ -1,77 +1,19 @@
 /* SPDX-License-Identifier: MIT */
-/*
- * scenes/fan.h - the spinning-fan scene of slides 37-41: B blades rotating
- * about the image centre during the shutter interval t in [0, 1); a pixel's
- * value is the fraction of pixel area x shutter time covered by blades.
- *
- * Geometry (pixel units, relative to the rotation centre (cx, cy)): blade k
- * at time t is the convex quadrilateral with vertices at polar (r0, a),
- * (r1, a), (r1, a + width), (r0, a + width), a = phase + 2 pi k / B +
- * omega t: two edges along rays from the centre and two chords. Blades are
- * disjoint (B * width < 2 pi), so coverage areas add.
- *
- * The exact reference (fan_ref_pixel): for a fixed t, the area of pixel
- * and blade is exact (the square clipped by the blade's four half-planes,
- * shoelace formula). As a function of t that area is analytic except where
- * the clipped polygon changes shape: when a blade edge line passes a pixel
- * corner, or a blade vertex crosses a pixel edge line. Those times have
- * closed forms (acos/asin); between them Gauss-Legendre converges
- * geometrically (fan_ref_adaptive checks two orders on every piece and
- * bisects where they disagree). The tests compare with brute-force counting
- * and with a plain midpoint rule in time.
- *
- * The scene declares which dimensions it needs: x, y and t when omega != 0;
- * a fan that does not move (omega = 0) needs no time dimension (dims = 2).
- */
-#ifndef EXP_SCENE_FAN_H
-#define EXP_SCENE_FAN_H
-
+/* The spinning-fan scene and its exact reference; see scenes/fan.h. */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "qrt/common.h"
+#include "scenes/fan.h"
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
-
-#define FAN_MAX_BLADES 16u
-#define FAN_MAX_SIDE 16384u
-/* Breakpoints per blade and pixel: 4 edges x 4 corners + 4 vertices x 4
- * lines, 2 solutions each, per turn of the fan; turns <= FAN_MAX_TURNS. */
-#define FAN_MAX_TURNS 4u
-#define FAN_MAX_EVENTS (64u * (FAN_MAX_TURNS + 1u))
-
-typedef struct fan_scene {
-	uint32_t w, h;      /* pixels */
-	double cx, cy;      /* rotation centre, pixel units from the image corner */
-	unsigned blades;
-	double r0, r1;      /* inner and outer radius (pixels) */
-	double width;       /* angular width of a blade (radians) */
-	double phase;       /* angle of blade 0's leading ray at t = 0 */
-	double omega;       /* rotation over the shutter interval (radians, >= 0) */
-	unsigned dims;      /* sampled dimensions: 3 (x, y, t) or 2 if omega = 0 */
-	/* blade 0 at t = 0, derived: vertex polar angles and edge normals */
-	double vr[4], va[4];   /* vertex radius and angle (blade 0, t = 0) */
-	double ena[4], ed[4];  /* edge normal angle and offset: n . p = ed */
-	double elo[4], ehi[4]; /* distance from the centre along edge e: range */
-	double enx[4], eny[4]; /* cos, sin of ena */
-	double kc, ks;         /* cos, sin of the blade spacing 2 pi / blades */
-} fan_scene;
-
-/* Breakpoints found with this much slack are kept: an extra breakpoint
- * costs one more quadrature interval, a missing one costs accuracy. */
-#define FAN_EVENT_SLACK 1e-9
-
-/**
+/*
  * The default fan for a w x h image: 3 blades from 0.1 to 0.45 of the
  * shorter side, each 40 degrees wide, turning 60 degrees in the shutter
  * time, centred on the image centre (a pixel corner when w, h are even).
  */
-static inline int fan_scene_init(fan_scene *s, uint32_t w, uint32_t h, unsigned blades,
-				 double width, double omega)
+int fan_scene_init(fan_scene *s, uint32_t w, uint32_t h, unsigned blades,
+		   double width, double omega)
 {
 	double side;
 	int e;
@@ -132,14 +74,14 @@ static inline int fan_scene_init(fan_scene *s, uint32_t w, uint32_t h, unsigned 
 	return 0;
 }
 
-/** Angle of blade k at time t. */
-static inline double fan_blade_angle(const fan_scene *s, unsigned k, double t)
+/* Angle of blade k at time t. */
+double fan_blade_angle(const fan_scene *s, unsigned k, double t)
 {
 	return s->phase + 2.0 * M_PI * (double)k / (double)s->blades + s->omega * t;
 }
 
-/** 1 if point (x, y) (pixel units from the image corner) is on a blade at t. */
-static inline int fan_covered(const fan_scene *s, double x, double y, double t)
+/* 1 if point (x, y) (pixel units from the image corner) is on a blade at t. */
+int fan_covered(const fan_scene *s, double x, double y, double t)
 {
 	double dx = x - s->cx, dy = y - s->cy;
 	double a = fan_blade_angle(s, 0, t), c = cos(a), sn = sin(a);
@@ -163,8 +105,8 @@ static inline int fan_covered(const fan_scene *s, double x, double y, double t)
 }
 
 /* Clips polygon p (n vertices) by the half-plane nx*x + ny*y >= d. */
-static inline int fan_clip_halfplane(const double *p, int n, double nx, double ny,
-				     double d, double *out)
+static int fan_clip_halfplane(const double *p, int n, double nx, double ny,
+			      double d, double *out)
 {
 	int i, m = 0;
 	for (i = 0; i < n; i++) {
@@ -185,9 +127,9 @@ static inline int fan_clip_halfplane(const double *p, int n, double nx, double n
 	return m;
 }
 
-/** Exact area of pixel (px, py) covered by blade k at time t. */
-static inline double fan_blade_area(const fan_scene *s, uint32_t px, uint32_t py,
-				    unsigned k, double t)
+/* Exact area of pixel (px, py) covered by blade k at time t. */
+double fan_blade_area(const fan_scene *s, uint32_t px, uint32_t py,
+		      unsigned k, double t)
 {
 	double buf[2][2 * 16];
 	double x0 = (double)px - s->cx, y0 = (double)py - s->cy;
@@ -210,8 +152,8 @@ static inline double fan_blade_area(const fan_scene *s, uint32_t px, uint32_t py
 }
 
 /* Appends the t in (0, 1) with base + omega t = ang (mod 2 pi). */
-static inline unsigned fan_add_angle(const fan_scene *s, double base, double ang,
-				     double *ev, unsigned n)
+static unsigned fan_add_angle(const fan_scene *s, double base, double ang,
+			      double *ev, unsigned n)
 {
 	double t0 = (ang - base) / s->omega, per = 2.0 * M_PI / s->omega;
 	double t = t0 - per * floor(t0 / per);
@@ -221,18 +163,18 @@ static inline unsigned fan_add_angle(const fan_scene *s, double base, double ang
 	return n;
 }
 
-static inline int fan_cmp_double(const void *a, const void *b)
+static int fan_cmp_double(const void *a, const void *b)
 {
 	double x = *(const double *)a, y = *(const double *)b;
 	return (x > y) - (x < y);
 }
 
-/**
+/*
  * The times in (0, 1) where blade k's area in pixel (px, py) is not
  * analytic, unsorted; returns the count (at most FAN_MAX_EVENTS).
  */
-static inline unsigned fan_events(const fan_scene *s, uint32_t px, uint32_t py,
-				  unsigned k, double *ev)
+unsigned fan_events(const fan_scene *s, uint32_t px, uint32_t py,
+		    unsigned k, double *ev)
 {
 	double base = fan_blade_angle(s, k, 0.0);
 	double xs[2], ys[2];
@@ -283,8 +225,8 @@ static inline unsigned fan_events(const fan_scene *s, uint32_t px, uint32_t py,
 	return n;
 }
 
-/** 1 if blade k can never touch pixel (px, py): outside the blade's annulus. */
-static inline int fan_blade_misses(const fan_scene *s, uint32_t px, uint32_t py)
+/* 1 if blade k can never touch pixel (px, py): outside the blade's annulus. */
+int fan_blade_misses(const fan_scene *s, uint32_t px, uint32_t py)
 {
 	double x0 = (double)px - s->cx, y0 = (double)py - s->cy;
 	double nx = x0 > 0.0 ? x0 : (x0 + 1.0 < 0.0 ? x0 + 1.0 : 0.0);
@@ -296,14 +238,14 @@ static inline int fan_blade_misses(const fan_scene *s, uint32_t px, uint32_t py)
 	return rmin > s->r1 || rmax < s->r0 * cos(0.5 * s->width);
 }
 
-/**
+/*
  * The exact pixel value: covered area x time / (pixel area x shutter), by
  * n-point Gauss-Legendre (nodes x, weights wt on [-1, 1]) on each interval
  * between breakpoints. *nevents (if not NULL) gets the breakpoint count.
  */
-static inline double fan_ref_pixel(const fan_scene *s, uint32_t px, uint32_t py,
-				   unsigned n, const double *x, const double *wt,
-				   unsigned *nevents)
+double fan_ref_pixel(const fan_scene *s, uint32_t px, uint32_t py,
+		     unsigned n, const double *x, const double *wt,
+		     unsigned *nevents)
 {
 	double ev[FAN_MAX_EVENTS + 2], total = 0.0;
 	unsigned k, ne_all = 0;
@@ -337,21 +279,15 @@ static inline double fan_ref_pixel(const fan_scene *s, uint32_t px, uint32_t py,
 	return total;
 }
 
-/** Gauss-Legendre node pairs for fan_ref_adaptive(): n1 < n2 points. */
-typedef struct fan_quad {
-	unsigned n1, n2;
-	const double *x1, *w1, *x2, *w2;
-} fan_quad;
-
 #define FAN_ADAPT_DEPTH 24
 
 /* int_a^b of blade k's area: n2-point GL, accepted when it agrees with the
  * n1-point rule to tol * (b - a), else bisected; *err gets the sum of the
  * accepted differences (a bound on the n1 rule's error, so a conservative
  * one for the n2 result), *bad counts pieces that hit the depth limit. */
-static inline double fan_adapt(const fan_scene *s, uint32_t px, uint32_t py, unsigned k,
-			       const fan_quad *q, double a, double b, double tol, unsigned depth,
-			       double *err, unsigned *bad)
+static double fan_adapt(const fan_scene *s, uint32_t px, uint32_t py, unsigned k,
+			const fan_quad *q, double a, double b, double tol, unsigned depth,
+			double *err, unsigned *bad)
 {
 	double mid = 0.5 * (a + b), hw = 0.5 * (b - a), g1 = 0.0, g2 = 0.0, d;
 	unsigned j;
@@ -373,16 +309,16 @@ static inline double fan_adapt(const fan_scene *s, uint32_t px, uint32_t py, uns
 	       fan_adapt(s, px, py, k, q, mid, b, tol, depth + 1, err, bad);
 }
 
-/**
+/*
  * The exact pixel value as fan_ref_pixel(), with each smooth piece
  * integrated adaptively (q->n2-point GL checked against q->n1-point GL,
  * bisected until they agree to tol per unit time). *err gets the summed
  * n1/n2 differences, *bad the pieces that did not converge (0 expected),
  * *nevents the breakpoint count; each may be NULL.
  */
-static inline double fan_ref_adaptive(const fan_scene *s, uint32_t px, uint32_t py,
-				      const fan_quad *q, double tol, double *err,
-				      unsigned *bad, unsigned *nevents)
+double fan_ref_adaptive(const fan_scene *s, uint32_t px, uint32_t py,
+			const fan_quad *q, double tol, double *err,
+			unsigned *bad, unsigned *nevents)
 {
 	double ev[FAN_MAX_EVENTS + 2], total = 0.0, e = 0.0;
 	unsigned k, ne_all = 0, nb = 0;
@@ -411,4 +347,3 @@ static inline double fan_ref_adaptive(const fan_scene *s, uint32_t px, uint32_t 
 	return total;
 }
 
-#endif /* EXP_SCENE_FAN_H */

@@ -1,11 +1,5 @@
 /* SPDX-License-Identifier: MIT */
-/*
- * scenes/report.h - what both experiment programs share: PGM output, error
- * statistics and small option parsing. Hosted code (stdio, POSIX clock).
- */
-#ifndef EXP_SCENE_REPORT_H
-#define EXP_SCENE_REPORT_H
-
+/* Timing, PGM output and option parsing for the experiments; see scenes/report.h. */
 #include <errno.h>
 #include <math.h>
 #include <stdint.h>
@@ -14,40 +8,26 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+
+#include "scenes/report.h"
 #ifdef _WIN32
 #include <direct.h>
-#define EXP_MKDIR(p) _mkdir(p)
+#define REPORT_MKDIR(p) _mkdir(p)
 #else
-#define EXP_MKDIR(p) mkdir((p), 0777)
+#define REPORT_MKDIR(p) mkdir((p), 0777)
 #endif
 
-/** Monotonic time in nanoseconds. */
-static inline double exp_now_ns(void)
+/* Monotonic time in nanoseconds. */
+double report_now_ns(void)
 {
 	struct timespec ts;
 	clock_gettime(CLOCK_MONOTONIC, &ts);
 	return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
 }
 
-/* Runs body `reps` times; out_ns gets the best (smallest) time: on a shared,
- * noisy machine the minimum is the repeatable statistic. */
-#define EXP_BEST_NS(reps, body, out_ns)                                        \
-	do {                                                                   \
-		unsigned exp_r_;                                               \
-		double exp_best_ = 1e300;                                      \
-		for (exp_r_ = 0; exp_r_ < (unsigned)(reps); exp_r_++) {        \
-			double exp_t0_ = exp_now_ns(), exp_dt_;                \
-			body;                                                  \
-			exp_dt_ = exp_now_ns() - exp_t0_;                      \
-			if (exp_dt_ < exp_best_)                               \
-				exp_best_ = exp_dt_;                           \
-		}                                                              \
-		(out_ns) = exp_best_;                                          \
-	} while (0)
-
-/** Writes a binary PGM; v[i] mapped by (v - lo) / (hi - lo) to 0..255. */
-static inline int exp_write_pgm(const char *path, const double *v, uint32_t w, uint32_t h,
-				double lo, double hi)
+/* Writes a binary PGM; v[i] mapped by (v - lo) / (hi - lo) to 0..255. */
+int report_write_pgm(const char *path, const double *v, uint32_t w, uint32_t h,
+		     double lo, double hi)
 {
 	FILE *f = fopen(path, "wb");
 	uint32_t x, y;
@@ -70,7 +50,7 @@ static inline int exp_write_pgm(const char *path, const double *v, uint32_t w, u
 	return 0;
 }
 
-static inline int exp_mkdir_p(const char *dir)
+int report_mkdir_p(const char *dir)
 {
 	char buf[1024];
 	size_t i, n = strlen(dir);
@@ -81,7 +61,7 @@ static inline int exp_mkdir_p(const char *dir)
 		if (buf[i] == '/' || buf[i] == '\0') {
 			char c = buf[i];
 			buf[i] = '\0';
-			if (EXP_MKDIR(buf) != 0 && errno != EEXIST) {
+			if (REPORT_MKDIR(buf) != 0 && errno != EEXIST) {
 				fprintf(stderr, "cannot create %s: %s\n", buf, strerror(errno));
 				return -1;
 			}
@@ -90,9 +70,9 @@ static inline int exp_mkdir_p(const char *dir)
 	return 0;
 }
 
-/** Parses an unsigned decimal in [lo, hi]; -1 and a message otherwise. */
-static inline int exp_parse_u32(const char *opt, const char *s, uint32_t lo, uint32_t hi,
-				uint32_t *out)
+/* Parses an unsigned decimal in [lo, hi]; -1 and a message otherwise. */
+int report_parse_u32(const char *opt, const char *s, uint32_t lo, uint32_t hi,
+		     uint32_t *out)
 {
 	char *end;
 	unsigned long v;
@@ -111,8 +91,8 @@ static inline int exp_parse_u32(const char *opt, const char *s, uint32_t lo, uin
 	return 0;
 }
 
-static inline int exp_parse_double(const char *opt, const char *s, double lo, double hi,
-				   double *out)
+int report_parse_double(const char *opt, const char *s, double lo, double hi,
+			double *out)
 {
 	char *end;
 	double v;
@@ -129,28 +109,3 @@ static inline int exp_parse_double(const char *opt, const char *s, double lo, do
 	*out = v;
 	return 0;
 }
-
-/* Times base and body alternately `reps` times each; base_ns and out_ns get
- * the best of each. Ratios of the two come from the same minutes of a
- * machine whose load changes, so they are steadier than separate runs. */
-#define EXP_PAIRED_NS(reps, base, body, base_ns, out_ns)                       \
-	do {                                                                   \
-		unsigned exp_q_;                                               \
-		double exp_b_ = 1e300, exp_o_ = 1e300;                         \
-		for (exp_q_ = 0; exp_q_ < (unsigned)(reps); exp_q_++) {        \
-			double exp_t_ = exp_now_ns(), exp_d_;                  \
-			base;                                                  \
-			exp_d_ = exp_now_ns() - exp_t_;                        \
-			if (exp_d_ < exp_b_)                                   \
-				exp_b_ = exp_d_;                               \
-			exp_t_ = exp_now_ns();                                 \
-			body;                                                  \
-			exp_d_ = exp_now_ns() - exp_t_;                        \
-			if (exp_d_ < exp_o_)                                   \
-				exp_o_ = exp_d_;                               \
-		}                                                              \
-		(base_ns) = exp_b_;                                            \
-		(out_ns) = exp_o_;                                             \
-	} while (0)
-
-#endif /* EXP_SCENE_REPORT_H */

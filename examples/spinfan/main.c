@@ -16,21 +16,21 @@
 #include "scenes/sampling.h"
 #include "scenes/zoneplate.h" /* Gauss-Legendre nodes */
 
-static const exp_tech techs[] = {
-	{ "random", EXP_RANDOM, 0, 0 },
-	{ "random-time", EXP_JITTER, 0, 0 },
-	{ "hammersley", EXP_HAMMERSLEY, 0, 0 },
-	{ "hammersley-c", EXP_HAMMERSLEY_C, 0, 0 },
-	{ "qs-hilbert", EXP_QS, QRT_MAP_HILBERT, QRT_SCRAMBLE_NONE },
-	{ "qs-morton", EXP_QS, QRT_MAP_MORTON, QRT_SCRAMBLE_NONE },
-	{ "qs-gray", EXP_QS, QRT_MAP_GRAY, QRT_SCRAMBLE_NONE },
-	{ "qs-xor", EXP_QS, QRT_MAP_XOR, QRT_SCRAMBLE_NONE },
-	{ "qs-xor-owen", EXP_QS, QRT_MAP_XOR, QRT_SCRAMBLE_OWEN },
+static const pixel_tech techs[] = {
+	{ "random", TECH_RANDOM, 0, 0 },
+	{ "random-time", TECH_JITTER, 0, 0 },
+	{ "hammersley", TECH_HAMMERSLEY, 0, 0 },
+	{ "hammersley-c", TECH_HAMMERSLEY_C, 0, 0 },
+	{ "qs-hilbert", TECH_QS, QRT_MAP_HILBERT, QRT_SCRAMBLE_NONE },
+	{ "qs-morton", TECH_QS, QRT_MAP_MORTON, QRT_SCRAMBLE_NONE },
+	{ "qs-gray", TECH_QS, QRT_MAP_GRAY, QRT_SCRAMBLE_NONE },
+	{ "qs-xor", TECH_QS, QRT_MAP_XOR, QRT_SCRAMBLE_NONE },
+	{ "qs-xor-owen", TECH_QS, QRT_MAP_XOR, QRT_SCRAMBLE_OWEN },
 };
 #define NTECH (sizeof techs / sizeof techs[0])
 
 /* Keeps the generate-only timing loops from being optimized away. */
-volatile double exp_sink;
+volatile double timing_sink;
 
 /* Slide 41: RMS and maximum error. */
 static int talk_row(const char *name, double *rms, double *mx)
@@ -49,14 +49,14 @@ struct run {
 	double *ref, *est, *img, *pts;
 };
 
-static int render(struct run *R, exp_sampler *S)
+static int render(struct run *R, pixel_sampler *S)
 {
 	const fan_scene *sc = &R->sc;
 	uint32_t px, py, s;
 	for (py = 0; py < sc->h; py++)
 		for (px = 0; px < sc->w; px++) {
 			unsigned hits = 0;
-			int r = exp_sampler_pixel(S, px, py, R->pts);
+			int r = pixel_sampler_fill(S, px, py, R->pts);
 			if (r != 0)
 				return r;
 			for (s = 0; s < R->spp; s++) {
@@ -69,13 +69,13 @@ static int render(struct run *R, exp_sampler *S)
 	return 0;
 }
 
-static int generate_only(struct run *R, exp_sampler *S, double *sink)
+static int generate_only(struct run *R, pixel_sampler *S, double *sink)
 {
 	uint32_t px, py;
 	double acc = 0.0;
 	for (py = 0; py < R->sc.h; py++)
 		for (px = 0; px < R->sc.w; px++) {
-			int r = exp_sampler_pixel(S, px, py, R->pts);
+			int r = pixel_sampler_fill(S, px, py, R->pts);
 			if (r != 0)
 				return r;
 			acc += R->pts[0] + R->pts[(size_t)R->spp * S->dims - 1];
@@ -104,7 +104,7 @@ int main(int argc, char **argv)
 	int images = 1, timing = 1, i;
 	const char *outdir = "build/experiments";
 	struct { double rms, max, gen, pix, genratio, pixratio; } res[NTECH];
-	exp_sampler S0;
+	pixel_sampler S0;
 	char path[1200];
 
 	memset(&R, 0, sizeof R);
@@ -113,13 +113,13 @@ int main(int argc, char **argv)
 	for (i = 1; i < argc; i++) {
 		const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
 		int bad = 0;
-		if (!strcmp(a, "--size")) bad = exp_parse_u32(a, v, 2, 4096, &size), i++;
-		else if (!strcmp(a, "--blades")) bad = exp_parse_u32(a, v, 1, FAN_MAX_BLADES, &blades), i++;
-		else if (!strcmp(a, "--width")) bad = exp_parse_double(a, v, 0.1, 359.0, &width_deg), i++;
-		else if (!strcmp(a, "--turn")) bad = exp_parse_double(a, v, 0.0, 360.0 * FAN_MAX_TURNS, &turn_deg), i++;
-		else if (!strcmp(a, "--spp")) bad = exp_parse_u32(a, v, 1, EXP_MAX_SPP, &R.spp), i++;
-		else if (!strcmp(a, "--seed")) bad = exp_parse_u32(a, v, 0, UINT32_MAX, &seed32), i++;
-		else if (!strcmp(a, "--reps")) bad = exp_parse_u32(a, v, 1, 100, &R.reps), i++;
+		if (!strcmp(a, "--size")) bad = report_parse_u32(a, v, 2, 4096, &size), i++;
+		else if (!strcmp(a, "--blades")) bad = report_parse_u32(a, v, 1, FAN_MAX_BLADES, &blades), i++;
+		else if (!strcmp(a, "--width")) bad = report_parse_double(a, v, 0.1, 359.0, &width_deg), i++;
+		else if (!strcmp(a, "--turn")) bad = report_parse_double(a, v, 0.0, 360.0 * FAN_MAX_TURNS, &turn_deg), i++;
+		else if (!strcmp(a, "--spp")) bad = report_parse_u32(a, v, 1, PIXEL_MAX_SPP, &R.spp), i++;
+		else if (!strcmp(a, "--seed")) bad = report_parse_u32(a, v, 0, UINT32_MAX, &seed32), i++;
+		else if (!strcmp(a, "--reps")) bad = report_parse_u32(a, v, 1, 100, &R.reps), i++;
 		else if (!strcmp(a, "--out") && v) outdir = v, i++;
 		else if (!strcmp(a, "--no-images")) images = 0;
 		else if (!strcmp(a, "--no-timing")) timing = 0;
@@ -137,12 +137,12 @@ int main(int argc, char **argv)
 	R.ref = malloc(npix * sizeof *R.ref);
 	R.est = malloc(npix * sizeof *R.est);
 	R.img = malloc(npix * sizeof *R.img);
-	R.pts = malloc((size_t)R.spp * EXP_MAX_DIMS * sizeof *R.pts);
+	R.pts = malloc((size_t)R.spp * PIXEL_MAX_DIMS * sizeof *R.pts);
 	if (!R.ref || !R.est || !R.img || !R.pts) {
 		fprintf(stderr, "spinfan: out of memory\n");
 		return 1;
 	}
-	if (images && exp_mkdir_p(outdir) != 0)
+	if (images && report_mkdir_p(outdir) != 0)
 		return 1;
 
 	/* Reference: GL on every smooth piece, checked against a higher order. */
@@ -200,16 +200,16 @@ int main(int argc, char **argv)
 	}
 	if (images) {
 		snprintf(path, sizeof path, "%s/spinfan_ref.pgm", outdir);
-		if (exp_write_pgm(path, R.ref, size, size, 0.0, 1.0) != 0)
+		if (report_write_pgm(path, R.ref, size, size, 0.0, 1.0) != 0)
 			return 1;
 	}
 
-	if (exp_sampler_init(&S0, &techs[0], R.sc.dims, R.spp, R.seed, NULL, NULL, 0) != 0)
+	if (pixel_sampler_init(&S0, &techs[0], R.sc.dims, R.spp, R.seed, NULL, NULL, 0) != 0)
 		return 1;
 	for (t = 0; t < NTECH; t++) {
-		exp_sampler S;
+		pixel_sampler S;
 		double ns_render, ns_gen, nb_render, nb_gen, se = 0.0, mx = 0.0;
-		int r = exp_sampler_init(&S, &techs[t], R.sc.dims, R.spp, R.seed, NULL, NULL, 0);
+		int r = pixel_sampler_init(&S, &techs[t], R.sc.dims, R.spp, R.seed, NULL, NULL, 0);
 		if (r != 0) {
 			fprintf(stderr, "spinfan: %s: %s\n", techs[t].name, qrt_strerror(r));
 			return 1;
@@ -219,19 +219,19 @@ int main(int argc, char **argv)
 		 * the ratio compares like with like under a changing load;
 		 * techniques slower than 0.3 s a render get 2 pairs, over 2 s 1 */
 		{
-			double t0 = exp_now_ns(), once;
+			double t0 = report_now_ns(), once;
 			unsigned reps = R.reps;
 			r = render(&R, &S);
-			once = exp_now_ns() - t0;
+			once = report_now_ns() - t0;
 			if (once > 0.3e9 && reps > 2)
 				reps = 2;
 			if (once > 2e9)
 				reps = 1;
 			ns_render = ns_gen = nb_render = nb_gen = NAN;
 			if (r == 0 && timing) {
-				EXP_PAIRED_NS(reps, r |= render(&R, &S0), r |= render(&R, &S),
+				REPORT_PAIRED_NS(reps, r |= render(&R, &S0), r |= render(&R, &S),
 					      nb_render, ns_render);
-				EXP_PAIRED_NS(reps, r |= generate_only(&R, &S0, &sink),
+				REPORT_PAIRED_NS(reps, r |= generate_only(&R, &S0, &sink),
 					      r |= generate_only(&R, &S, &sink), nb_gen, ns_gen);
 			}
 		}
@@ -254,10 +254,10 @@ int main(int argc, char **argv)
 		res[t].pixratio = ns_render / nb_render;
 		if (images) {
 			snprintf(path, sizeof path, "%s/spinfan_%s_err.pgm", outdir, techs[t].name);
-			if (exp_write_pgm(path, R.img, size, size, -0.5, 0.5) != 0)
+			if (report_write_pgm(path, R.img, size, size, -0.5, 0.5) != 0)
 				return 1;
 			snprintf(path, sizeof path, "%s/spinfan_%s.pgm", outdir, techs[t].name);
-			if (exp_write_pgm(path, R.est, size, size, 0.0, 1.0) != 0)
+			if (report_write_pgm(path, R.est, size, size, 0.0, 1.0) != 0)
 				return 1;
 		}
 	}
@@ -281,7 +281,7 @@ int main(int argc, char **argv)
 		else
 			printf("%8s %6s %8s %6s\n", "-", "-", "-", "-");
 	}
-	exp_sink = sink;
+	timing_sink = sink;
 	free(R.ref);
 	free(R.est);
 	free(R.img);

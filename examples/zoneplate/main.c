@@ -17,21 +17,21 @@
 #include "scenes/sampling.h"
 #include "scenes/zoneplate.h"
 
-static const exp_tech techs[] = {
-	{ "random", EXP_RANDOM, 0, 0 },
-	{ "jittered", EXP_JITTER, 0, 0 },
-	{ "poisson", EXP_POISSON, 0, 0 },
-	{ "poisson-torus", EXP_POISSON_TORUS, 0, 0 },
-	{ "hammersley", EXP_HAMMERSLEY, 0, 0 },
-	{ "hammersley-c", EXP_HAMMERSLEY_C, 0, 0 },
-	{ "bestcand", EXP_BESTCAND, 0, 0 },
-	{ "cmj", EXP_CMJ, 0, 0 },
-	{ "optimized", EXP_TABLE, 0, 0 },
+static const pixel_tech techs[] = {
+	{ "random", TECH_RANDOM, 0, 0 },
+	{ "jittered", TECH_JITTER, 0, 0 },
+	{ "poisson", TECH_POISSON, 0, 0 },
+	{ "poisson-torus", TECH_POISSON_TORUS, 0, 0 },
+	{ "hammersley", TECH_HAMMERSLEY, 0, 0 },
+	{ "hammersley-c", TECH_HAMMERSLEY_C, 0, 0 },
+	{ "bestcand", TECH_BESTCAND, 0, 0 },
+	{ "cmj", TECH_CMJ, 0, 0 },
+	{ "optimized", TECH_TABLE, 0, 0 },
 };
 #define NTECH (sizeof techs / sizeof techs[0])
 
 /* Keeps the generate-only timing loops from being optimized away. */
-volatile double exp_sink;
+volatile double timing_sink;
 
 /* The talk's RMS Error column (slides 25 and 34). */
 static double talk_rms(const char *name)
@@ -53,7 +53,7 @@ struct run {
 };
 
 /* One full render: samples, shading, box filter. */
-static int render(struct run *R, exp_sampler *S)
+static int render(struct run *R, pixel_sampler *S)
 {
 	const zp_scene *sc = &R->sc;
 	uint32_t px, py, s;
@@ -61,7 +61,7 @@ static int render(struct run *R, exp_sampler *S)
 		for (px = 0; px < sc->w; px++) {
 			double sum = 0.0;
 			double bx = sc->x0 + (double)px * sc->pix, by = sc->y0 + (double)py * sc->pix;
-			int r = exp_sampler_pixel(S, px, py, R->pts);
+			int r = pixel_sampler_fill(S, px, py, R->pts);
 			if (r != 0)
 				return r;
 			for (s = 0; s < R->spp; s++) {
@@ -74,13 +74,13 @@ static int render(struct run *R, exp_sampler *S)
 }
 
 /* Sample generation alone (what the pattern costs without the scene). */
-static int generate_only(struct run *R, exp_sampler *S, double *sink)
+static int generate_only(struct run *R, pixel_sampler *S, double *sink)
 {
 	uint32_t px, py;
 	double acc = 0.0;
 	for (py = 0; py < R->sc.h; py++)
 		for (px = 0; px < R->sc.w; px++) {
-			int r = exp_sampler_pixel(S, px, py, R->pts);
+			int r = pixel_sampler_fill(S, px, py, R->pts);
 			if (r != 0)
 				return r;
 			acc += R->pts[0] + R->pts[(size_t)R->spp * S->dims - 1];
@@ -103,7 +103,7 @@ int main(int argc, char **argv)
 	uint32_t size = 256, seed32 = 1, ngl = 16, px, py;
 	double nyq = 1.0, gl_x[ZP_GL_MAX], gl_w[ZP_GL_MAX], gl2_x[ZP_GL_MAX], gl2_w[ZP_GL_MAX];
 	double d_gl = 0.0, d_fr = 0.0, d_fr2 = 0.0, sink = 0.0, base_rms = 0.0;
-	exp_sampler S0;
+	pixel_sampler S0;
 	int images = 1, timing = 1, i;
 	size_t npix, t;
 	void *scratch = NULL;
@@ -117,11 +117,11 @@ int main(int argc, char **argv)
 	for (i = 1; i < argc; i++) {
 		const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
 		int bad = 0;
-		if (!strcmp(a, "--size")) bad = exp_parse_u32(a, v, 1, 4096, &size), i++;
-		else if (!strcmp(a, "--nyq")) bad = exp_parse_double(a, v, 0.01, 64.0, &nyq), i++;
-		else if (!strcmp(a, "--spp")) bad = exp_parse_u32(a, v, 1, EXP_MAX_SPP, &R.spp), i++;
-		else if (!strcmp(a, "--seed")) bad = exp_parse_u32(a, v, 0, UINT32_MAX, &seed32), i++;
-		else if (!strcmp(a, "--reps")) bad = exp_parse_u32(a, v, 1, 100, &R.reps), i++;
+		if (!strcmp(a, "--size")) bad = report_parse_u32(a, v, 1, 4096, &size), i++;
+		else if (!strcmp(a, "--nyq")) bad = report_parse_double(a, v, 0.01, 64.0, &nyq), i++;
+		else if (!strcmp(a, "--spp")) bad = report_parse_u32(a, v, 1, PIXEL_MAX_SPP, &R.spp), i++;
+		else if (!strcmp(a, "--seed")) bad = report_parse_u32(a, v, 0, UINT32_MAX, &seed32), i++;
+		else if (!strcmp(a, "--reps")) bad = report_parse_u32(a, v, 1, 100, &R.reps), i++;
 		else if (!strcmp(a, "--out") && v) R.outdir = v, i++;
 		else if (!strcmp(a, "--no-images")) images = 0;
 		else if (!strcmp(a, "--no-timing")) timing = 0;
@@ -139,9 +139,9 @@ int main(int argc, char **argv)
 	R.sigma = malloc(npix * sizeof *R.sigma);
 	R.est = malloc(npix * sizeof *R.est);
 	R.img = malloc(npix * sizeof *R.img);
-	R.pts = malloc((size_t)R.spp * EXP_MAX_DIMS * sizeof *R.pts);
+	R.pts = malloc((size_t)R.spp * PIXEL_MAX_DIMS * sizeof *R.pts);
 	for (t = 0; t < NTECH; t++) {
-		size_t b = exp_sampler_scratch_size(&techs[t], R.spp);
+		size_t b = pixel_sampler_scratch_size(&techs[t], R.spp);
 		if (b > scratch_bytes)
 			scratch_bytes = b;
 	}
@@ -150,7 +150,7 @@ int main(int argc, char **argv)
 		fprintf(stderr, "zoneplate: out of memory\n");
 		return 1;
 	}
-	if (images && exp_mkdir_p(R.outdir) != 0)
+	if (images && report_mkdir_p(R.outdir) != 0)
 		return 1;
 
 	/* Reference: 16 x 16 Gauss-Legendre per pixel, checked against 24 x 24
@@ -207,24 +207,24 @@ int main(int argc, char **argv)
 	}
 	if (images) {
 		snprintf(path, sizeof path, "%s/zoneplate_ref.pgm", R.outdir);
-		if (exp_write_pgm(path, R.ref, size, size, -1.0, 1.0) != 0)
+		if (report_write_pgm(path, R.ref, size, size, -1.0, 1.0) != 0)
 			return 1;
 	}
 
-	if (exp_sampler_init(&S0, &techs[0], R.sc.dims, R.spp, R.seed, NULL, NULL, 0) != 0)
+	if (pixel_sampler_init(&S0, &techs[0], R.sc.dims, R.spp, R.seed, NULL, NULL, 0) != 0)
 		return 1;
 	printf("%-13s %7s %7s %8s %8s %8s %7s | %6s %6s | %8s %6s %8s %6s\n", "pattern",
 	       "RMSerr", "maxerr", "RMSe/sig", "  r<R", "  r>=R", "/random", "talk", "/rand",
 	       "gen_ns/s", "/rand", "ns/pixel", "/rand");
 	for (t = 0; t < NTECH; t++) {
-		exp_sampler S;
+		pixel_sampler S;
 		uint64_t retries = 0;
 		double ns_render, ns_gen, nb_render, nb_gen, se = 0.0, se_s = 0.0, mx = 0.0, lo = 0.0, hi = 0.0;
 		size_t nlo = 0, nhi = 0;
 		const double *table = NULL;
 		struct qrt_optimized_info info;
 		int r;
-		if (techs[t].kind == EXP_TABLE) {
+		if (techs[t].kind == TECH_TABLE) {
 			r = qrt_optimized_pattern(R.spp, &table, &info);
 			if (r != 0) {
 				printf("%-12s no optimized table of %u points ships (%s)\n",
@@ -235,7 +235,7 @@ int main(int argc, char **argv)
 			       "star %.4f, optimizer seed %llu)\n", R.spp, info.edge, info.star,
 			       (unsigned long long)info.seed);
 		}
-		r = exp_sampler_init(&S, &techs[t], R.sc.dims, R.spp, R.seed, table, scratch,
+		r = pixel_sampler_init(&S, &techs[t], R.sc.dims, R.spp, R.seed, table, scratch,
 				     scratch_bytes);
 		if (r != 0) {
 			fprintf(stderr, "zoneplate: %s: %s\n", techs[t].name, qrt_strerror(r));
@@ -246,10 +246,10 @@ int main(int argc, char **argv)
 		 * the ratio compares like with like under a changing load;
 		 * techniques slower than 0.3 s a render get 2 pairs, over 2 s 1 */
 		{
-			double t0 = exp_now_ns(), once;
+			double t0 = report_now_ns(), once;
 			unsigned reps = R.reps;
 			r = render(&R, &S);
-			once = exp_now_ns() - t0;
+			once = report_now_ns() - t0;
 			retries = S.poisson_retries; /* of this one render */
 			if (once > 0.3e9 && reps > 2)
 				reps = 2;
@@ -257,9 +257,9 @@ int main(int argc, char **argv)
 				reps = 1;
 			ns_render = ns_gen = nb_render = nb_gen = NAN;
 			if (r == 0 && timing) {
-				EXP_PAIRED_NS(reps, r |= render(&R, &S0), r |= render(&R, &S),
+				REPORT_PAIRED_NS(reps, r |= render(&R, &S0), r |= render(&R, &S),
 					      nb_render, ns_render);
-				EXP_PAIRED_NS(reps, r |= generate_only(&R, &S0, &sink),
+				REPORT_PAIRED_NS(reps, r |= generate_only(&R, &S0, &sink),
 					      r |= generate_only(&R, &S, &sink), nb_gen, ns_gen);
 			}
 		}
@@ -303,30 +303,30 @@ int main(int argc, char **argv)
 			       techs[t].name, (unsigned long long)retries);
 		if (images) {
 			snprintf(path, sizeof path, "%s/zoneplate_%s_err.pgm", R.outdir, techs[t].name);
-			if (exp_write_pgm(path, R.img, size, size, -4.0, 4.0) != 0)
+			if (report_write_pgm(path, R.img, size, size, -4.0, 4.0) != 0)
 				return 1;
 			snprintf(path, sizeof path, "%s/zoneplate_%s.pgm", R.outdir, techs[t].name);
-			if (exp_write_pgm(path, R.est, size, size, -1.0, 1.0) != 0)
+			if (report_write_pgm(path, R.est, size, size, -1.0, 1.0) != 0)
 				return 1;
 		}
 	}
 	if (timing) {
 		/* what this scene saves by not sampling time: samplers made for
 		 * the 2 dimensions it asks for against the same made for 3 */
-		static const exp_tech extra[] = {
-			{ "jittered", EXP_JITTER, 0, 0 },
-			{ "qs-hilbert", EXP_QS, QRT_MAP_HILBERT, QRT_SCRAMBLE_NONE },
+		static const pixel_tech extra[] = {
+			{ "jittered", TECH_JITTER, 0, 0 },
+			{ "qs-hilbert", TECH_QS, QRT_MAP_HILBERT, QRT_SCRAMBLE_NONE },
 		};
 		size_t e;
 		printf("\nan unneeded time dimension would cost (generation, ns/sample):\n");
 		for (e = 0; e < sizeof extra / sizeof extra[0]; e++) {
-			exp_sampler S2, S3;
+			pixel_sampler S2, S3;
 			double ns2, ns3;
-			int r = exp_sampler_init(&S2, &extra[e], 2, R.spp, R.seed, NULL, NULL, 0);
-			r |= exp_sampler_init(&S3, &extra[e], 3, R.spp, R.seed, NULL, NULL, 0);
+			int r = pixel_sampler_init(&S2, &extra[e], 2, R.spp, R.seed, NULL, NULL, 0);
+			r |= pixel_sampler_init(&S3, &extra[e], 3, R.spp, R.seed, NULL, NULL, 0);
 			if (r != 0)
 				return 1;
-			EXP_PAIRED_NS(R.reps, r |= generate_only(&R, &S2, &sink),
+			REPORT_PAIRED_NS(R.reps, r |= generate_only(&R, &S2, &sink),
 				      r |= generate_only(&R, &S3, &sink), ns2, ns3);
 			if (r != 0)
 				return 1;
@@ -334,7 +334,7 @@ int main(int argc, char **argv)
 			       ns2 / ((double)npix * R.spp), ns3 / ((double)npix * R.spp), ns3 / ns2);
 		}
 	}
-	exp_sink = sink;
+	timing_sink = sink;
 	free(R.ref);
 	free(R.sigma);
 	free(R.est);
