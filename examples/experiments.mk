@@ -3,15 +3,22 @@
 #   make experiments        256x256; tables in $(B)/experiments/*.txt,
 #                           images in $(B)/experiments/*.pgm
 #   make experiments-small  64x64, one timing run, no images (smoke run of
-#                           make check, and the demo step)
+#                           make check, and the demo step), and the rows that
+#                           cannot reach 256 samples per pixel saying so
+#   make plots              the figures of docs/experiments.md and
+#                           docs/samplers.md, PNG in docs/img/ (gnuplot, libpng)
 # The zone plate runs twice: at 2x Nyquist (the scale whose random-sampling
 # RMS matches the talk's, with timing and images) and at 1x Nyquist (the
-# scale chosen before looking, errors only).
+# scale chosen before looking, errors only). The fan runs as the talk's
+# (derived in docs/experiments.md), as the first version's smaller fan, and
+# turning 1 degree, where an edge moves about a pixel in the shutter and the
+# spatial map matters.
 EXP_OUT := $(B)/experiments
 EXP_BINS := $(B)/zoneplate$(EXE) $(B)/spinfan$(EXE)
 
 # examples/scenes/ is the code both programs and tests/test_experiments.c
-# share (scenes, references, per-pixel samplers, reports): not a program.
+# share (scenes, references, per-pixel samplers, measures, tables): not a
+# program.
 NOT_TOOLS += scenes
 SCENE_OBJS := $(patsubst %.c,$(B)/tobj/%.o,$(sort $(wildcard examples/scenes/*.c)))
 $(EXP_BINS) $(B)/tests/test_experiments$(EXE): $(SCENE_OBJS)
@@ -25,18 +32,28 @@ experiments: $(EXP_BINS)
 	@cat $(EXP_OUT)/zoneplate_nyq1.txt
 	./$(B)/spinfan$(EXE) --out $(EXP_OUT) > $(EXP_OUT)/spinfan.txt
 	@cat $(EXP_OUT)/spinfan.txt
+	./$(B)/spinfan$(EXE) --fan small --no-timing --no-images > $(EXP_OUT)/spinfan_small.txt
+	@cat $(EXP_OUT)/spinfan_small.txt
+	./$(B)/spinfan$(EXE) --turn 1 --no-timing --out $(EXP_OUT)/slow > $(EXP_OUT)/spinfan_turn1.txt
+	@cat $(EXP_OUT)/spinfan_turn1.txt
 
 experiments-small: $(EXP_BINS)
-	$(TEST_WRAPPER) ./$(B)/zoneplate$(EXE) --size 64 --reps 1 --no-images
+	$(TEST_WRAPPER) ./$(B)/zoneplate$(EXE) --size 64 --nyq 2 --reps 1 --no-images
 	$(TEST_WRAPPER) ./$(B)/spinfan$(EXE) --size 64 --reps 1 --no-images
+	@out=$$($(TEST_WRAPPER) ./$(B)/zoneplate$(EXE) --size 8 --spp 256 --no-timing --no-images \
+	    --rows random,poisson-torus,jittered,optimized) || { echo "zoneplate --spp 256 failed"; exit 1; }; \
+	  echo "$$out" | grep -q "^poisson-torus  *cannot reach 256 points" && \
+	  echo "$$out" | grep -q "^optimized  *[0-9]" && echo "$$out" | grep -q "^jittered  *[0-9]" || \
+	  { echo "$$out"; echo "zoneplate --spp 256: a row that cannot reach the count must say so and the others run"; exit 1; }; \
+	  echo "zoneplate --spp 256: poisson-torus says it cannot reach 256 points, the others run"
 
 CHECK_EXTRA += experiments-small
 BENCH_EXTRA += experiments
 
-# The Fresnel known answers of tests/test_experiments.c, re-derived by SciPy
-# (Debian's python3 has it; the pyenv one on PATH does not).
+# The Fresnel known answers of tests/test_experiments.c, re-derived by
+# mpmath and SciPy (Debian's python3 has them; the pyenv one on PATH does not).
 .PHONY: experiments-scipy-check
 experiments-scipy-check:
 	@/usr/bin/python3 tests/scipy/experiments_fresnel.py
 CHECK_EXTRA += experiments-scipy-check
-DEB_PACKAGES += python3-scipy
+DEB_PACKAGES += python3-scipy python3-mpmath

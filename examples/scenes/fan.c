@@ -6,23 +6,43 @@
 #include <string.h>
 
 #include "scenes/fan.h"
+#include "scenes/gauss.h"
 
-/*
- * The default fan for a w x h image: 3 blades from 0.1 to 0.45 of the
- * shorter side, each 40 degrees wide, turning 60 degrees in the shutter
- * time, centred on the image centre (a pixel corner when w, h are even).
- */
-int fan_scene_init(fan_scene *s, uint32_t w, uint32_t h, unsigned blades,
-		   double width, double omega)
+void fan_params_talk(fan_params *p, unsigned blades)
 {
-	double side;
+	p->blades = blades;
+	p->width = blades ? M_PI / (double)blades : 0.0;
+	p->turn = p->width;
+	p->r0 = 0.02;
+	p->r1 = 0.75;
+}
+
+void fan_params_small(fan_params *p)
+{
+	p->blades = 3;
+	p->width = 40.0 * M_PI / 180.0;
+	p->turn = M_PI / 3.0;
+	p->r0 = 0.1;
+	p->r1 = 0.45;
+}
+
+int fan_scene_init(fan_scene *s, uint32_t w, uint32_t h, const fan_params *p)
+{
+	double side, width, omega;
+	unsigned blades;
 	int e;
-	if (!s || w == 0 || h == 0 || w > FAN_MAX_SIDE || h > FAN_MAX_SIDE ||
-	    blades == 0 || blades > FAN_MAX_BLADES || !(width > 0.0) ||
-	    /* blades must not overlap; the margin makes B * width = 2 pi
-	     * (touching) fail the same way with x87 excess precision */
-	    !((double)blades * width < 2.0 * M_PI - 1e-9) || !(omega >= 0.0) ||
-	    !(omega <= 2.0 * M_PI * FAN_MAX_TURNS))
+	if (!s || !p || w == 0 || h == 0 || w > FAN_MAX_SIDE || h > FAN_MAX_SIDE)
+		return QRT_EINVAL;
+	blades = p->blades;
+	width = p->width;
+	omega = p->turn;
+	if (blades == 0 || blades > FAN_MAX_BLADES || !(width > 0.0) ||
+	    /* a blade is convex below pi, and blades must not overlap; the
+	     * margins make B * width = 2 pi (touching) fail the same way with
+	     * x87 excess precision */
+	    !(width < M_PI - 1e-9) || !((double)blades * width < 2.0 * M_PI - 1e-9) ||
+	    !(omega >= 0.0) || !(omega <= 2.0 * M_PI * FAN_MAX_TURNS) ||
+	    !(p->r0 > 0.0) || !(p->r1 > p->r0) || !(p->r1 <= FAN_MAX_RADIUS))
 		return QRT_EINVAL;
 	memset(s, 0, sizeof *s);
 	s->w = w;
@@ -31,8 +51,8 @@ int fan_scene_init(fan_scene *s, uint32_t w, uint32_t h, unsigned blades,
 	s->cy = 0.5 * (double)h;
 	side = (double)(w < h ? w : h);
 	s->blades = blades;
-	s->r0 = 0.1 * side;
-	s->r1 = 0.45 * side;
+	s->r0 = p->r0 * side;
+	s->r1 = p->r1 * side;
 	s->width = width;
 	s->phase = 0.0;
 	s->omega = omega;
@@ -309,6 +329,38 @@ static double fan_adapt(const fan_scene *s, uint32_t px, uint32_t py, unsigned k
 	       fan_adapt(s, px, py, k, q, mid, b, tol, depth + 1, err, bad);
 }
 
+/* 1 unless blade k's wedge, swept over the whole shutter, misses pixel
+ * (px, py): the blade lies in the wedge between its two radial edges, which
+ * turns from angle a to a + omega, so it sweeps [a, a + width + omega]. */
+int fan_blade_sweeps(const fan_scene *s, uint32_t px, uint32_t py, unsigned k)
+{
+	const double two_pi = 2.0 * M_PI, slack = 1e-9;
+	double x0 = (double)px - s->cx, y0 = (double)py - s->cy;
+	double L = s->width + s->omega, lo = 0.0, hi = 0.0, c, d;
+	int i;
+	if (L >= two_pi - slack)
+		return 1;
+	if (x0 <= 0.0 && x0 + 1.0 >= 0.0 && y0 <= 0.0 && y0 + 1.0 >= 0.0)
+		return 1; /* the pixel contains or touches the centre */
+	/* the pixel's angular extent, from its corners, about its centre's angle */
+	c = atan2(y0 + 0.5, x0 + 0.5);
+	for (i = 0; i < 4; i++) {
+		double a = atan2(y0 + (double)(i >> 1), x0 + (double)(i & 1)) - c;
+		if (a > M_PI)
+			a -= two_pi;
+		if (a < -M_PI)
+			a += two_pi;
+		if (a < lo)
+			lo = a;
+		if (a > hi)
+			hi = a;
+	}
+	d = fmod(fan_blade_angle(s, k, 0.0) - (c + lo), two_pi);
+	if (d < 0.0)
+		d += two_pi;
+	return d <= hi - lo + slack || d + L >= two_pi - slack;
+}
+
 /*
  * The exact pixel value as fan_ref_pixel(), with each smooth piece
  * integrated adaptively (q->n2-point GL checked against q->n1-point GL,
@@ -324,7 +376,10 @@ double fan_ref_adaptive(const fan_scene *s, uint32_t px, uint32_t py,
 	unsigned k, ne_all = 0, nb = 0;
 	if (!fan_blade_misses(s, px, py))
 		for (k = 0; k < s->blades; k++) {
-			unsigned ne = fan_events(s, px, py, k, ev + 1), i;
+			unsigned ne, i;
+			if (!fan_blade_sweeps(s, px, py, k))
+				continue; /* adds exactly 0 */
+			ne = fan_events(s, px, py, k, ev + 1);
 			ne_all += ne;
 			if (s->omega == 0.0) {
 				total += fan_blade_area(s, px, py, k, 0.0);
@@ -347,3 +402,49 @@ double fan_ref_adaptive(const fan_scene *s, uint32_t px, uint32_t py,
 	return total;
 }
 
+int fan_reference_image(const fan_scene *s, double *ref, fan_ref_info *info)
+{
+	double x1[FAN_REF_GL2], w1[FAN_REF_GL2], x2[FAN_REF_GL2], w2[FAN_REF_GL2];
+	fan_quad q;
+	uint32_t px, py;
+	size_t npix = (size_t)s->w * s->h;
+	int r;
+	memset(info, 0, sizeof *info);
+	r = gauss_legendre(FAN_REF_GL1, x1, w1);
+	if (r == 0)
+		r = gauss_legendre(FAN_REF_GL2, x2, w2);
+	if (r != 0)
+		return r;
+	q.n1 = FAN_REF_GL1;
+	q.x1 = x1;
+	q.w1 = w1;
+	q.n2 = FAN_REF_GL2;
+	q.x2 = x2;
+	q.w2 = w2;
+	for (py = 0; py < s->h; py++)
+		for (px = 0; px < s->w; px++) {
+			unsigned ne, nbad;
+			double err;
+			double v = fan_ref_adaptive(s, px, py, &q, 1e-13, &err, &nbad, &ne);
+			if (err > info->max_err)
+				info->max_err = err;
+			info->unconverged += nbad;
+			if (!(v >= -1e-12 && v <= 1.0 + 1e-12)) {
+				info->bad_x = px;
+				info->bad_y = py;
+				info->bad_value = v;
+				return QRT_ERANGE;
+			}
+			ref[(size_t)py * s->w + px] = v;
+			info->events += ne;
+			if (ne > info->max_events)
+				info->max_events = ne;
+			if (v > 1e-12 && v < 1.0 - 1e-12)
+				info->partly++;
+			if (v > 1e-12)
+				info->touched++;
+			info->mean += v;
+		}
+	info->mean /= (double)npix;
+	return info->unconverged || !(info->max_err < 1e-8) ? QRT_ERANGE : 0;
+}

@@ -64,13 +64,46 @@ typedef struct fan_scene {
  * costs one more quadrature interval, a missing one costs accuracy. */
 #define FAN_EVENT_SLACK 1e-9
 
+/** What fan_scene_init() builds. */
+typedef struct fan_params {
+	unsigned blades;  /* 1 .. FAN_MAX_BLADES */
+	double width;     /* angular width of a blade, radians, below pi */
+	double turn;      /* rotation during the shutter, radians, >= 0 */
+	double r0, r1;    /* inner and outer radius, fractions of the shorter side */
+} fan_params;
+
+/* The talk's fan's blade count: the smallest for which the derivation holds
+ * in the whole frame (docs/experiments.md): 0.75 cos(90/B deg) >= sqrt(2)/2. */
+#define FAN_TALK_BLADES 5u
+
+/* Largest outer radius, in image sides. */
+#define FAN_MAX_RADIUS 4.0
+
 /**
- * The default fan for a w x h image: 3 blades from 0.1 to 0.45 of the
- * shorter side, each 40 degrees wide, turning 60 degrees in the shutter
- * time, centred on the image centre (a pixel corner when w, h are even).
+ * The talk's fan (docs/experiments.md derives it): `blades` equal blades
+ * and gaps (width pi / blades), from 0.02 to 0.75 of the side, turning one
+ * blade width during the shutter. Every point between r0 and r1 cos(width/2)
+ * is then covered for a fraction of the shutter that is a triangle wave in
+ * its angle, uniform over [0, 1] across the image; for blades >= 5 that
+ * holds in the whole frame but the few pixels within r0 of the centre.
  */
-int fan_scene_init(fan_scene *s, uint32_t w, uint32_t h, unsigned blades,
-		   double width, double omega);
+void fan_params_talk(fan_params *p, unsigned blades);
+
+/**
+ * The smaller fan of the first version of the experiment: 3 blades 40
+ * degrees wide from 0.1 to 0.45 of the side, turning 60 degrees.
+ */
+void fan_params_small(fan_params *p);
+
+/**
+ * A fan for a w x h image, centred on the image centre (a pixel corner when
+ * w, h are even), blade 0's leading edge on the +x axis at t = 0.
+ * QRT_EINVAL for a size of 0 or above FAN_MAX_SIDE, a blade count outside
+ * 1..FAN_MAX_BLADES, a width not in (0, pi) or blades that would overlap, a
+ * turn outside [0, 2 pi FAN_MAX_TURNS], radii not 0 < r0 < r1 <=
+ * FAN_MAX_RADIUS, NaN anywhere.
+ */
+int fan_scene_init(fan_scene *s, uint32_t w, uint32_t h, const fan_params *p);
 
 /** Angle of blade k at time t. */
 double fan_blade_angle(const fan_scene *s, unsigned k, double t);
@@ -108,6 +141,12 @@ typedef struct fan_quad {
 } fan_quad;
 
 /**
+ * 0 when blade k's wedge, swept over the whole shutter, misses pixel
+ * (px, py), so its area there is 0 at every time; 1 when it may touch it.
+ */
+int fan_blade_sweeps(const fan_scene *s, uint32_t px, uint32_t py, unsigned k);
+
+/**
  * The exact pixel value as fan_ref_pixel(), with each smooth piece
  * integrated adaptively (q->n2-point GL checked against q->n1-point GL,
  * bisected until they agree to tol per unit time). *err gets the summed
@@ -117,5 +156,28 @@ typedef struct fan_quad {
 double fan_ref_adaptive(const fan_scene *s, uint32_t px, uint32_t py,
 			const fan_quad *q, double tol, double *err,
 			unsigned *bad, unsigned *nevents);
+
+/* Gauss-Legendre orders of the reference: GL16 per piece, checked by GL8. */
+#define FAN_REF_GL1 8u
+#define FAN_REF_GL2 16u
+
+/** What fan_reference_image() found. */
+typedef struct fan_ref_info {
+	double max_err;          /* largest pixel sum of |GL16 - GL8| */
+	unsigned long unconverged; /* pieces at the bisection depth limit */
+	unsigned long events, max_events; /* breakpoints: all, most in a pixel */
+	size_t partly, touched;  /* pixels with 0 < v < 1, with v > 0 */
+	double mean;             /* mean pixel value */
+	uint32_t bad_x, bad_y;   /* QRT_ERANGE from a value outside [0, 1] */
+	double bad_value;
+} fan_ref_info;
+
+/**
+ * The reference image ref[py * w + px] by fan_ref_adaptive() (GL16 checked
+ * by GL8 to 1e-13 per unit time). QRT_ERANGE when a pixel value falls
+ * outside [0, 1] or the quadrature did not converge (info says which);
+ * no reference is a reference then.
+ */
+int fan_reference_image(const fan_scene *s, double *ref, fan_ref_info *info);
 
 #endif /* SCENES_FAN_H */

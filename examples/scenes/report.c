@@ -109,3 +109,22 @@ int report_parse_double(const char *opt, const char *s, double lo, double hi,
 	*out = v;
 	return 0;
 }
+
+void report_beside_header(const char *base)
+{
+	printf("%-14s %8s %8s | %-20s %8s %8s | %7s  %s\n", "talk row", "RMS", "/base",
+	       "qrt row", "RMS", "/base", "qrt/talk", "within +-25%");
+	printf("(base: the talk's %s row and qrt's; qrt/talk is the ratio of the two /base "
+	       "columns)\n", base);
+}
+
+int report_beside_row(const char *talk, double talk_rms, double talk_base, const char *name,
+		      double rms, double base)
+{
+	double tr = talk_rms / talk_base, qr = rms / base, q = qr / tr;
+	int ok = q >= 0.75 && q <= 1.25;
+	printf("%-14s %8.4f %8.3f | %-20s %8.4f %8.3f | %7.3f  %s\n", talk, talk_rms, tr, name,
+	       rms, qr, q, ok ? "yes" : "NO");
+	return ok;
+}
+

@@ -64,4 +64,15 @@ int report_parse_u32(const char *opt, const char *s, uint32_t lo, uint32_t hi, u
 /** Parses a double in [lo, hi]; -1 and a message otherwise. */
 int report_parse_double(const char *opt, const char *s, double lo, double hi, double *out);
 
+/** The header of the table that puts the talk's rows beside qrt's. */
+void report_beside_header(const char *base);
+
+/**
+ * One line of that table: the talk's row (RMS, and the RMS of its base row)
+ * beside qrt's (the same); returns 1 when the two ratios to the base agree
+ * within +-25%, 0 when not.
+ */
+int report_beside_row(const char *talk, double talk_rms, double talk_base, const char *name,
+		      double rms, double base);
+
 #endif /* SCENES_REPORT_H */

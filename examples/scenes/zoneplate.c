@@ -1,8 +1,11 @@
 /* SPDX-License-Identifier: MIT */
 /* The zone-plate scene and its two pixel references; see scenes/zoneplate.h. */
+#include <string.h>
+
+#include "scenes/gauss.h"
 #include "scenes/zoneplate.h"
 
-/** QRT_EINVAL for w or h of 0 or above ZP_MAX_SIDE or nyq not in (0, 64]. */
+/* QRT_EINVAL for w or h of 0 or above ZP_MAX_SIDE or nyq not in (0, 64]. */
 int zp_scene_init(zp_scene *s, uint32_t w, uint32_t h, double nyq)
 {
 	if (!s || w == 0 || h == 0 || w > ZP_MAX_SIDE || h > ZP_MAX_SIDE ||
@@ -19,64 +22,38 @@ int zp_scene_init(zp_scene *s, uint32_t w, uint32_t h, double nyq)
 	return s->pix > 0.0 ? 0 : QRT_ERANGE;
 }
 
-/* ---- Gauss-Legendre ------------------------------------------------------ */
-
-/**
- * Nodes and weights of n-point Gauss-Legendre on [-1, 1] by Newton's
- * method on P_n from the Chebyshev-like initial guesses; n = 1..ZP_GL_MAX.
- */
-int zp_gauss_legendre(unsigned n, double *x, double *wt)
-{
-	unsigned i, it;
-	if (n == 0 || n > ZP_GL_MAX || !x || !wt)
-		return QRT_EINVAL;
-	for (i = 0; i < (n + 1) / 2; i++) {
-		double z = cos(M_PI * ((double)i + 0.75) / ((double)n + 0.5)), dp = 0.0;
-		for (it = 0; it < 100; it++) {
-			double p0 = 1.0, p1 = 0.0, z1;
-			unsigned j;
-			for (j = 0; j < n; j++) {
-				double p2 = p1;
-				p1 = p0;
-				p0 = ((2.0 * j + 1.0) * z * p1 - (double)j * p2) / (j + 1.0);
-			}
-			/* p0 = P_n(z), p1 = P_{n-1}(z) */
-			dp = (double)n * (z * p0 - p1) / (z * z - 1.0);
-			z1 = z;
-			z = z1 - p0 / dp;
-			if (fabs(z - z1) <= 1e-16)
-				break;
-		}
-		x[i] = -z;
-		x[n - 1 - i] = z;
-		wt[i] = wt[n - 1 - i] = 2.0 / ((1.0 - z * z) * dp * dp);
-	}
-	return 0;
-}
-
-/** Pixel moments by n x n Gauss-Legendre (x, wt from zp_gauss_legendre). */
-zp_moments zp_ref_gl(const zp_scene *s, uint32_t px, uint32_t py,
-		     unsigned n, const double *x, const double *wt)
+zp_moments zp_ref_gl_sub(const zp_scene *s, uint32_t px, uint32_t py, unsigned n,
+			unsigned sub, const double *x, const double *wt)
 {
 	zp_moments m;
-	double cx = s->x0 + ((double)px + 0.5) * s->pix;
-	double cy = s->y0 + ((double)py + 0.5) * s->pix;
-	double hh = 0.5 * s->pix, sum = 0.0, sum2 = 0.0;
-	unsigned i, j;
-	for (j = 0; j < n; j++) {
-		double y = cy + hh * x[j], rowsum = 0.0, rowsum2 = 0.0;
-		for (i = 0; i < n; i++) {
-			double xx = cx + hh * x[i], f = zp_f(xx, y);
-			rowsum += wt[i] * f;
-			rowsum2 += wt[i] * f * f;
+	double h = s->pix / (double)sub, hh = 0.5 * h, sum = 0.0, sum2 = 0.0;
+	unsigned a, b, i, j;
+	for (b = 0; b < sub; b++)
+		for (a = 0; a < sub; a++) {
+			/* the centre of sub-square (a, b) of the pixel */
+			double cx = s->x0 + (double)px * s->pix + ((double)a + 0.5) * h;
+			double cy = s->y0 + (double)py * s->pix + ((double)b + 0.5) * h;
+			for (j = 0; j < n; j++) {
+				double y = cy + hh * x[j], rowsum = 0.0, rowsum2 = 0.0;
+				for (i = 0; i < n; i++) {
+					double f = zp_f(cx + hh * x[i], y);
+					rowsum += wt[i] * f;
+					rowsum2 += wt[i] * f * f;
+				}
+				sum += wt[j] * rowsum;
+				sum2 += wt[j] * rowsum2;
+			}
 		}
-		sum += wt[j] * rowsum;
-		sum2 += wt[j] * rowsum2;
-	}
-	/* the weights sum to 2 per axis: divide by 4 for the mean */
-	m.mean = 0.25 * sum;
-	m.mean2 = 0.25 * sum2;
+	/* the weights sum to 2 per axis: 4 sub^2 for the mean */
+	m.mean = sum / (4.0 * sub * sub);
+	m.mean2 = sum2 / (4.0 * sub * sub);
 	return m;
+}
+
+zp_moments zp_ref_gl(const zp_scene *s, uint32_t px, uint32_t py, unsigned n,
+		     const double *x, const double *wt)
+{
+	return zp_ref_gl_sub(s, px, py, n, 1, x, wt);
 }
 
 /* ---- Fresnel ------------------------------------------------------------- */
@@ -113,7 +90,7 @@ double complex zp_fresnel_tail(double x)
 	return NAN;
 }
 
-/** E(x) = int_0^x e^{it^2} dt, odd in x. */
+/* E(x) = int_0^x e^{it^2} dt, odd in x. */
 double complex zp_fresnel(double x)
 {
 	double ax = fabs(x);
@@ -137,7 +114,7 @@ double complex zp_fresnel(double x)
 	return x < 0 ? -e : e;
 }
 
-/** int_a^b e^{i t^2} dt, without the cancellation of E(b) - E(a) far out. */
+/* int_a^b e^{i t^2} dt, without the cancellation of E(b) - E(a) far out. */
 double complex zp_fresnel_interval(double a, double b)
 {
 	if (a > 2.0 && b > 2.0)
@@ -147,13 +124,13 @@ double complex zp_fresnel_interval(double a, double b)
 	return zp_fresnel(b) - zp_fresnel(a);
 }
 
-/** int_a^b e^{2i t^2} dt = (1/sqrt 2) int_{a sqrt 2}^{b sqrt 2} e^{iu^2} du. */
+/* int_a^b e^{2i t^2} dt = (1/sqrt 2) int_{a sqrt 2}^{b sqrt 2} e^{iu^2} du. */
 double complex zp_fresnel_interval2(double a, double b)
 {
 	return zp_fresnel_interval(a * sqrt(2.0), b * sqrt(2.0)) / sqrt(2.0);
 }
 
-/** Pixel moments from the Fresnel product. */
+/* Pixel moments from the Fresnel product. */
 zp_moments zp_ref_fresnel(const zp_scene *s, uint32_t px, uint32_t py)
 {
 	zp_moments m;
@@ -167,7 +144,7 @@ zp_moments zp_ref_fresnel(const zp_scene *s, uint32_t px, uint32_t py)
 	return m;
 }
 
-/**
+/*
  * The standard deviation of the N-sample uniform-random estimator of the
  * pixel mean, sigma_f / sqrt(N), from the exact moments.
  */
@@ -177,3 +154,64 @@ double zp_sigma(zp_moments m, unsigned nsamples)
 	return v > 0.0 ? sqrt(v / (double)nsamples) : 0.0;
 }
 
+double zp_local_freq(const zp_scene *s, uint32_t px, uint32_t py)
+{
+	double cx = s->x0 + ((double)px + 0.5) * s->pix;
+	double cy = s->y0 + ((double)py + 0.5) * s->pix;
+	/* the phase r^2 changes at 2r per unit, 2 r pix per pixel; Nyquist is pi */
+	return 2.0 * sqrt(cx * cx + cy * cy) * s->pix / M_PI;
+}
+
+int zp_reference_image(const zp_scene *s, double *mean, double *mean2, double budget,
+		       zp_check *chk)
+{
+	double x[GAUSS_MAX], wt[GAUSS_MAX];
+	size_t npix = (size_t)s->w * s->h, k, want;
+	double per;
+	uint32_t px, py;
+	int r;
+	memset(chk, 0, sizeof *chk);
+	for (py = 0; py < s->h; py++)
+		for (px = 0; px < s->w; px++) {
+			zp_moments m = zp_ref_fresnel(s, px, py);
+			size_t i = (size_t)py * s->w + px;
+			if (!(fabs(m.mean) <= 1.0 && m.mean2 >= 0.0 && m.mean2 <= 1.0))
+				return QRT_ERANGE; /* NaN from an unconverged fraction */
+			mean[i] = m.mean;
+			if (mean2)
+				mean2[i] = m.mean2;
+		}
+	/* the check: GL16 on sub x sub squares, sub = ceil(K / 2), so each
+	 * square sees at most about 2 x Nyquist (where GL16 of one pixel is
+	 * exact to 1e-14); every pixel while that costs <= budget evaluations
+	 * of f, else a spread subset of them */
+	r = gauss_legendre(ZP_CHECK_GL, x, wt);
+	if (r != 0)
+		return r;
+	chk->sub = s->nyq > 2.0 ? (unsigned)ceil(0.5 * s->nyq) : 1u;
+	per = (double)chk->sub * chk->sub * ZP_CHECK_GL * ZP_CHECK_GL;
+	want = budget / per > (double)npix ? npix : (size_t)(budget / per);
+	if (want < 16)
+		want = npix < 16 ? npix : 16;
+	for (k = 0; k < want; k++) {
+		/* k -> k * P mod npix, P = 2654435761 (a prime), visits distinct
+		 * pixels spread over the image; k -> k when all are checked */
+		size_t i = want == npix ? k : (size_t)(((uint64_t)k * 2654435761u) % npix);
+		zp_moments g = zp_ref_gl_sub(s, (uint32_t)(i % s->w), (uint32_t)(i / s->w),
+					     ZP_CHECK_GL, chk->sub, x, wt);
+		double d = fabs(g.mean - mean[i]);
+		zp_moments f;
+		if (!(d <= chk->d_mean))
+			chk->d_mean = d;
+		if (mean2) {
+			d = fabs(g.mean2 - mean2[i]);
+		} else {
+			f = zp_ref_fresnel(s, (uint32_t)(i % s->w), (uint32_t)(i / s->w));
+			d = fabs(g.mean2 - f.mean2);
+		}
+		if (!(d <= chk->d_mean2))
+			chk->d_mean2 = d;
+	}
+	chk->checked = want;
+	return chk->d_mean < ZP_CHECK_TOL && chk->d_mean2 < ZP_CHECK_TOL ? 0 : QRT_ERANGE;
+}

@@ -63,17 +63,16 @@ typedef struct zp_moments {
 	double mean, mean2;
 } zp_moments;
 
-#define ZP_GL_MAX 64
-
-/**
- * Nodes and weights of n-point Gauss-Legendre on [-1, 1] by Newton's
- * method on P_n from the Chebyshev-like initial guesses; n = 1..ZP_GL_MAX.
- */
-int zp_gauss_legendre(unsigned n, double *x, double *wt);
-
-/** Pixel moments by n x n Gauss-Legendre (x, wt from zp_gauss_legendre). */
+/** Pixel moments by n x n Gauss-Legendre (x, wt from gauss_legendre()). */
 zp_moments zp_ref_gl(const zp_scene *s, uint32_t px, uint32_t py, unsigned n,
 		     const double *x, const double *wt);
+
+/**
+ * Pixel moments by n x n Gauss-Legendre on each of sub x sub equal squares
+ * of the pixel: converges at any frequency once sub grows with it.
+ */
+zp_moments zp_ref_gl_sub(const zp_scene *s, uint32_t px, uint32_t py, unsigned n,
+			 unsigned sub, const double *x, const double *wt);
 
 /**
  * T(x) = int_x^inf e^{it^2} dt for x > 2 (continued fraction of erfc); NaN
@@ -98,5 +97,33 @@ zp_moments zp_ref_fresnel(const zp_scene *s, uint32_t px, uint32_t py);
  * pixel mean, sigma_f / sqrt(N), from the exact moments.
  */
 double zp_sigma(zp_moments m, unsigned nsamples);
+
+/** The local frequency at the pixel's centre in units of the pixel Nyquist rate. */
+double zp_local_freq(const zp_scene *s, uint32_t px, uint32_t py);
+
+/* The check of zp_reference_image(): GL order, f evaluations, tolerance. */
+#define ZP_CHECK_GL 16u
+#define ZP_CHECK_BUDGET 6.7e7
+#define ZP_CHECK_TOL 1e-8
+
+/** What zp_reference_image() compared. */
+typedef struct zp_check {
+	unsigned sub;     /* sub x sub squares of GL16 per checked pixel */
+	size_t checked;   /* pixels checked */
+	double d_mean;    /* max |GL - Fresnel| of the mean of f */
+	double d_mean2;   /* ... of the mean of f^2 */
+} zp_check;
+
+/**
+ * The reference image: mean[py * w + px] (and mean2[], the mean of f^2, if
+ * not NULL) from the Fresnel product, exact at every frequency, checked
+ * against composite Gauss-Legendre (zp_ref_gl_sub, sub = ceil(K/2)) on
+ * every pixel, or on a spread subset (at least 16 pixels) where that would
+ * cost more than `budget` evaluations of f (ZP_CHECK_BUDGET in the programs). QRT_ERANGE when the two differ by
+ * ZP_CHECK_TOL or more, or a Fresnel value is not a number: no reference
+ * then.
+ */
+int zp_reference_image(const zp_scene *s, double *mean, double *mean2, double budget,
+		       zp_check *chk);
 
 #endif /* SCENES_ZONEPLATE_H */
