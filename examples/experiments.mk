@@ -50,6 +50,18 @@ experiments-small: $(EXP_BINS)
 CHECK_EXTRA += experiments-small
 BENCH_EXTRA += experiments
 
+# make plots: the figures (PNG in docs/img/; examples/plots/plots.sh says
+# what each is made from). pgm2png is built here, with libpng, only for the
+# plots, so that no other build needs libpng.
+NOT_TOOLS += plots
+.PHONY: plots
+$(B)/plots/pgm2png$(EXE): examples/plots/pgm2png.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(TOOL_CFLAGS) $(CFLAGS) $$(pkg-config --cflags libpng) -o $@ $< $$(pkg-config --libs libpng)
+plots: $(EXP_BINS) $(B)/qrt$(EXE) $(B)/plots/pgm2png$(EXE)
+	@B=$(B) sh examples/plots/plots.sh
+DEB_PACKAGES += gnuplot-nox libpng-dev
+
 # The Fresnel known answers of tests/test_experiments.c, re-derived by
 # mpmath and SciPy (Debian's python3 has them; the pyenv one on PATH does not).
 .PHONY: experiments-scipy-check

@@ -320,7 +320,7 @@ int main(int argc, char **argv)
 		run_row(&R, &fan_rows[t], R.spp, &S0, &res[t], R.timing);
 		if (res[t].ran && images) {
 			snprintf(path, sizeof path, "%s/spinfan_%s_err.pgm", outdir, fan_rows[t].tech.name);
-			if (report_write_pgm(path, R.err, size, size, -0.5, 0.5) != 0)
+			if (report_write_pgm(path, R.err, size, size, -0.25, 0.25) != 0)
 				return 1;
 			snprintf(path, sizeof path, "%s/spinfan_%s.pgm", outdir, fan_rows[t].tech.name);
 			if (report_write_pgm(path, R.est, size, size, 0.0, 1.0) != 0)

@@ -225,7 +225,9 @@ static int usage(void)
 	fprintf(stderr,
 		"usage: zoneplate [--size N] [--nyq K] [--spp N] [--seed S] [--reps R]\n"
 		"                 [--out DIR] [--no-images] [--no-timing] [--rows A,B,...]\n"
-		"                 [--freq FILE] [--sweep FILE]\n");
+		"                 [--freq FILE] [--sweep FILE] [--points ROW]\n"
+		"  --points ROW prints the samples ROW puts in pixel (0, 0) at --spp and\n"
+		"  --seed, one 'x y' line each, and exits (the pattern plots).\n");
 	return 2;
 }
 
@@ -252,7 +254,7 @@ int main(int argc, char **argv)
 	int images = 1, i, status = 0;
 	size_t npix, t, k;
 	const char *outdir = "build/experiments", *rows = NULL, *freq_path = NULL,
-		   *sweep_path = NULL;
+		   *sweep_path = NULL, *points = NULL;
 	struct result *res;
 	zp_check chk;
 	char path[1200];
@@ -273,6 +275,7 @@ int main(int argc, char **argv)
 		else if (!strcmp(a, "--rows") && v) rows = v, i++;
 		else if (!strcmp(a, "--freq") && v) freq_path = v, i++;
 		else if (!strcmp(a, "--sweep") && v) sweep_path = v, i++;
+		else if (!strcmp(a, "--points") && v) points = v, i++;
 		else if (!strcmp(a, "--no-images")) images = 0;
 		else if (!strcmp(a, "--no-timing")) R.timing = 0;
 		else return usage();
@@ -296,6 +299,40 @@ int main(int argc, char **argv)
 			t += n + 1;
 		}
 	R.seed = seed32;
+	if (points) {
+		const table_row *row = table_find(zp_rows, zp_nrows, points);
+		struct result pr;
+		pixel_sampler S;
+		double *xy = malloc((size_t)R.spp * 2 * sizeof *xy);
+		uint32_t s;
+		int r;
+		if (!row) {
+			fprintf(stderr, "zoneplate: --points: no row '%s'\n", points);
+			return 2;
+		}
+		R.sc.dims = ZP_DIMS;
+		R.scratch_bytes = pixel_sampler_scratch_size(&row->tech, R.spp);
+		R.scratch = malloc(R.scratch_bytes ? R.scratch_bytes : 1);
+		if (!xy || !R.scratch) {
+			fprintf(stderr, "zoneplate: out of memory\n");
+			return 1;
+		}
+		memset(&pr, 0, sizeof pr);
+		if (make_sampler(&R, row, R.spp, &S, &pr) != 0) {
+			fprintf(stderr, "zoneplate: %s %s\n", points, pr.why);
+			return 1;
+		}
+		r = pixel_sampler_fill(&S, 0, 0, xy);
+		if (r != 0) {
+			fprintf(stderr, "zoneplate: %s: %s\n", points, qrt_strerror(r));
+			return 1;
+		}
+		for (s = 0; s < R.spp; s++)
+			printf("%.17g %.17g\n", xy[2 * s], xy[2 * s + 1]);
+		free(xy);
+		free(R.scratch);
+		return 0;
+	}
 	if (zp_scene_init(&R.sc, size, size, nyq) != 0) {
 		fprintf(stderr, "zoneplate: bad scene size\n");
 		return 2;
@@ -418,7 +455,7 @@ int main(int argc, char **argv)
 			       row->tech.name, (unsigned long long)q->retries);
 		if (images) {
 			snprintf(path, sizeof path, "%s/zoneplate_%s_err.pgm", outdir, row->tech.name);
-			if (report_write_pgm(path, R.img, size, size, -4.0, 4.0) != 0)
+			if (report_write_pgm(path, R.img, size, size, -2.0, 2.0) != 0)
 				return 1;
 			snprintf(path, sizeof path, "%s/zoneplate_%s.pgm", outdir, row->tech.name);
 			if (report_write_pgm(path, R.est, size, size, -1.0, 1.0) != 0)
