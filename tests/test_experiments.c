@@ -18,7 +18,7 @@
 #include "scenes/gauss.h"
 #include "scenes/measure.h"
 #include "scenes/render.h"
-#include "scenes/sampling.h"
+#include "scenes/pixel_samples.h"
 #include "scenes/tables.h"
 #include "scenes/zoneplate.h"
 
@@ -484,9 +484,15 @@ static void scenes_ask_only_what_they_need(void **state)
 	assert_int_equal(f.dims, 2);
 }
 
-static const pixel_tech t_random = { "random", TECH_RANDOM, 0, 0 };
-static const pixel_tech t_jitter = { "jittered", TECH_JITTER, 0, 0 };
-static const pixel_tech t_poisson = { "poisson", TECH_POISSON, 0, 0 };
+static const pixel_tech t_random = { "random", TECH_SAMPLER, 0, 0, QRT_TECH_INDEPENDENT, 0 };
+static const pixel_tech t_jitter = { "jittered", TECH_SAMPLER, 0, 0, QRT_TECH_STRATIFIED, 0 };
+static const pixel_tech t_poisson = { "poisson", TECH_POISSON, 0, 0, 0, 0 };
+
+static int is_sampler_qs(const pixel_tech *t)
+{
+	return t->kind == TECH_SAMPLER && t->technique >= QRT_TECH_QS_HILBERT &&
+	       t->technique <= QRT_TECH_QS_XOR;
+}
 
 /* One point in each cell of a g x g grid, for n = g * g points (stride
  * doubles apart). */
@@ -500,10 +506,12 @@ static void assert_one_per_cell(const double *p, unsigned n, unsigned g, unsigne
 		assert_int_equal(seen[i], 1);
 }
 
-/* Stratification that the tables rely on: jittered and every qs order put
- * one point in every cell of the 4 x 4 grid; unrandomized qs time is the
- * base-2 radical inverse, the same in every pixel; the controls' orders are
- * row-major and a permutation; shifted time is still one value per 1/16. */
+/* Stratification that the tables rely on: stratified, random-time and
+ * every qs order put one point in every cell of the 4 x 4 grid;
+ * unrandomized qs time is the base-2 radical inverse, the same in every
+ * pixel; the row-major control is row-major; shifted time (the sampler's
+ * qs-*, the controls) is still one value per 1/16 and differs between
+ * pixels. */
 static void sampler_structure(void **state)
 {
 	size_t t;
@@ -513,18 +521,19 @@ static void sampler_structure(void **state)
 		pixel_sampler S;
 		double buf[16 * 3], other[16 * 3];
 		int tseen[16] = { 0 }, i;
-		if (tech->kind != TECH_QS && tech->kind != TECH_JITTER)
+		int qs = tech->kind == TECH_QS || is_sampler_qs(tech);
+		if (!qs && !(tech->kind == TECH_SAMPLER && tech->technique == QRT_TECH_STRATIFIED))
 			continue;
 		assert_int_equal(pixel_sampler_init(&S, tech, 3, 16, 11, NULL, NULL, 0), 0);
 		assert_int_equal(pixel_sampler_fill(&S, 5, 9, buf), 0);
 		assert_int_equal(pixel_sampler_fill(&S, 6, 9, other), 0);
 		assert_one_per_cell(buf, 16, 4, 3);
-		if (tech->kind != TECH_QS)
+		if (!qs)
 			continue;
 		for (i = 0; i < 16; i++) {
 			int c = (int)(buf[3 * i] * 4) + 4 * (int)(buf[3 * i + 1] * 4);
 			tseen[(int)(buf[3 * i + 2] * 16)]++;
-			if (tech->rand == RAND_FIXED) {
+			if (tech->kind == TECH_QS && tech->rand == RAND_FIXED) {
 				assert_true(buf[3 * i + 2] == qrt_radical_inverse(0, (uint64_t)i));
 				assert_true(other[3 * i + 2] == buf[3 * i + 2]);
 			} else {
@@ -534,12 +543,13 @@ static void sampler_structure(void **state)
 				assert_int_equal(c, i);
 		}
 		for (i = 0; i < 16; i++)
-			assert_int_equal(tseen[i], tech->rand == RAND_OWEN ? tseen[i] : 1);
+			assert_int_equal(tseen[i], tech->kind == TECH_QS && tech->rand == RAND_OWEN ? tseen[i] : 1);
 	}
 	{
 		pixel_sampler S;
-		assert_int_equal(pixel_sampler_init(&S, &t_jitter, 3, 15, 1, NULL, NULL, 0),
-				 QRT_EINVAL);
+		const pixel_tech qs = { "qs", TECH_QS, QRT_MAP_HILBERT, RAND_FIXED, 0, 0 };
+		assert_int_equal(pixel_sampler_init(&S, &qs, 3, 15, 1, NULL, NULL, 0), QRT_EINVAL);
+		assert_int_equal(pixel_sampler_init(&S, &t_jitter, 3, 15, 1, NULL, NULL, 0), 0);
 		assert_int_equal(pixel_sampler_init(&S, &t_random, 1, 16, 1, NULL, NULL, 0),
 				 QRT_EINVAL);
 		assert_int_equal(pixel_sampler_init(&S, &t_random, 2, 0, 1, NULL, NULL, 0),
@@ -551,7 +561,7 @@ static void sampler_structure(void **state)
 	}
 	{
 		/* a fixed table is used as given, and must lie in [0,1)^2 */
-		const pixel_tech tab = { "table", TECH_TABLE, 0, 0 };
+		const pixel_tech tab = { "table", TECH_TABLE, 0, 0, 0, 0 };
 		double pts[8] = { 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8 }, out[8];
 		pixel_sampler S;
 		int i;
@@ -580,11 +590,11 @@ static void sampler_structure(void **state)
  *  - the randomizations that do not apply are refused. */
 static void randomizations_keep_structure(void **state)
 {
-	const pixel_tech shift = { "h", TECH_HAMMERSLEY, 0, RAND_SHIFT };
-	const pixel_tech owen = { "h", TECH_HAMMERSLEY, 0, RAND_OWEN };
-	const pixel_tech fixed = { "h", TECH_HAMMERSLEY, 0, RAND_FIXED };
-	const pixel_tech sym = { "o", TECH_TABLE, 0, RAND_SYMMETRY };
-	const pixel_tech oshift = { "o", TECH_TABLE, 0, RAND_SHIFT };
+	const pixel_tech shift = { "h", TECH_HAMMERSLEY, 0, RAND_SHIFT, 0, 0 };
+	const pixel_tech owen = { "h", TECH_HAMMERSLEY, 0, RAND_OWEN, 0, 0 };
+	const pixel_tech fixed = { "h", TECH_HAMMERSLEY, 0, RAND_FIXED, 0, 0 };
+	const pixel_tech sym = { "o", TECH_TABLE, 0, RAND_SYMMETRY, 0, 0 };
+	const pixel_tech oshift = { "o", TECH_SAMPLER, 0, RAND_FIXED, QRT_TECH_OPTIMIZED, 0 };
 	const double *table;
 	struct qrt_optimized_info info;
 	pixel_sampler S;
@@ -638,13 +648,23 @@ static void randomizations_keep_structure(void **state)
 	assert_true(d_shift_max > 1.5 * d_table);
 	{
 		const pixel_tech bad[] = {
-			{ "x", TECH_TABLE, 0, RAND_OWEN }, { "x", TECH_JITTER, 0, RAND_CENTRED },
-			{ "x", TECH_HAMMERSLEY, 0, RAND_SYMMETRY }, { "x", TECH_QS, 99, RAND_SHIFT },
-			{ "x", TECH_QS, QRT_MAP_XOR, 17 },
+			{ "x", TECH_TABLE, 0, RAND_OWEN, 0, 0 },
+			{ "x", TECH_SAMPLER, 0, RAND_CENTRED, QRT_TECH_STRATIFIED, 0 },
+			{ "x", TECH_SAMPLER, 0, RAND_SHIFT, QRT_TECH_QS_XOR, 0 },
+			{ "x", TECH_SAMPLER, 0, RAND_FIXED, QRT_TECH_COUNT, 0 },
+			{ "x", TECH_HAMMERSLEY, 0, RAND_SYMMETRY, 0, 0 },
+			{ "x", TECH_QS, 99, RAND_SHIFT, 0, 0 },
+			{ "x", TECH_QS, QRT_MAP_XOR, 17, 0, 0 },
 		};
+		const pixel_tech qsx = { "x", TECH_SAMPLER, 0, RAND_FIXED, QRT_TECH_QS_XOR, 0 };
 		for (k = 0; k < (int)N_OF(bad); k++)
 			assert_int_equal(pixel_sampler_init(&S, &bad[k], 2, 16, 3, table, NULL, 0),
 					 QRT_EINVAL);
+		/* the sampler's techniques: pixel and time, and the counts they take */
+		assert_int_equal(pixel_sampler_init(&S, &qsx, 4, 16, 3, NULL, NULL, 0), QRT_EINVAL);
+		assert_int_equal(pixel_sampler_init(&S, &qsx, 3, 8, 3, NULL, NULL, 0), QRT_ERANGE);
+		assert_int_equal(pixel_sampler_init(&S, &oshift, 2, 1024, 3, NULL, NULL, 0),
+				 QRT_ERANGE);
 	}
 	free(scratch);
 }
@@ -858,7 +878,7 @@ static void zoneplate_high_frequency(void **state)
 static void poisson_cannot_reach_256(void **state)
 {
 	pixel_sampler S;
-	const pixel_tech t_torus = { "poisson-torus", TECH_POISSON_TORUS, 0, 0 };
+	const pixel_tech t_torus = { "poisson-torus", TECH_POISSON_TORUS, 0, 0, 0, 0 };
 	size_t bytes = pixel_sampler_scratch_size(&t_torus, 256);
 	void *scratch = malloc(bytes);
 	double *out = malloc(256 * 2 * sizeof *out);
@@ -928,31 +948,36 @@ static void measures_known_fields(void **state)
 /*
  * Both experiments at 64x64, seed 1, every row of both tables, against the
  * RMS each gave when its row was written (zoneplate --size 64 --nyq 2 and
- * spinfan --size 64, --no-timing, print them), within 3%: a sampler change
- * that moves a row by more than the few percent that a new random stream
- * moves it at 4096 pixels shows here. Rows that cannot run at 16 spp are
- * absent. Then the order the talk's argument rests on.
+ * spinfan --size 64, --no-timing, print them; the rows drawn through
+ * qrt/sampler.h were pinned again when they moved to it, by 0.3-1.8%),
+ * within 3%: a sampler change that moves a row by more than the few percent
+ * that a new random stream moves it at 4096 pixels shows here. Then the
+ * order the talk's argument rests on.
  */
 static const struct { const char *name; double rms; } zp_pinned[] = {
-	{ "random", 0.1595 },           { "jittered", 0.0630 },
+	{ "random", 0.1566 },           { "jittered", 0.0638 },
 	{ "poisson", 0.0741 },          { "poisson-torus", 0.0659 },
 	{ "hammersley", 0.0470 },       { "hammersley-owen", 0.0433 },
 	{ "hammersley-fixed", 0.0666 }, { "hammersley-centred", 0.0607 },
-	{ "bestcand", 0.0826 },         { "cmj", 0.0430 },
-	{ "optimized", 0.0182 },        { "optimized-shift", 0.0591 },
-	{ "optimized-fixed", 0.0177 },
+	{ "bestcand", 0.0826 },         { "cmj", 0.0438 },
+	{ "sobol", 0.0473 },            { "halton", 0.0710 },
+	{ "pmj02", 0.0420 },            { "optimized", 0.0182 },
+	{ "optimized-shift", 0.0593 },  { "optimized-fixed", 0.0177 },
 };
 static const struct { const char *name; double rms; } fan_pinned[] = {
-	{ "random", 0.1022 },           { "random-time", 0.1021 },
+	{ "random", 0.1024 },           { "random-time", 0.1022 },
 	{ "hammersley", 0.0433 },       { "hammersley-owen", 0.0422 },
-	{ "hammersley-fixed", 0.0799 }, { "qs-hilbert", 0.0332 },
-	{ "qs-morton", 0.0334 },        { "qs-gray", 0.0335 },
-	{ "qs-xor", 0.0332 },           { "qs-row-major", 0.0344 },
+	{ "hammersley-fixed", 0.0799 }, { "qs-hilbert", 0.0335 },
+	{ "qs-morton", 0.0339 },        { "qs-gray", 0.0333 },
+	{ "qs-xor", 0.0336 },           { "qs-row-major", 0.0344 },
 	{ "qs-random-order", 0.0341 },  { "qs-hilbert-owen", 0.0312 },
 	{ "qs-xor-owen", 0.0318 },      { "qs-hilbert-fixed", 0.0416 },
 	{ "qs-morton-fixed", 0.0422 },  { "qs-gray-fixed", 0.0414 },
 	{ "qs-xor-fixed", 0.0419 },     { "qs-row-major-fixed", 0.0439 },
 	{ "qs-random-order-fixed", 0.0419 },
+	{ "stratified", 0.0335 },       { "cmj", 0.0337 },
+	{ "sobol", 0.0335 },            { "halton", 0.0454 },
+	{ "pmj02", 0.0337 },
 };
 #define PIN_TOL 0.03
 

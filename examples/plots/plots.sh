@@ -22,7 +22,7 @@ run() {
 	if [ -n "${PLOTS_REUSE:-}" ] && [ -s "$out" ]; then return 0; fi
 	"$@" > "$out"
 }
-# ten distinguishable line styles for the curves
+# twelve distinguishable line styles for the curves
 LINETYPES='
 set linetype 1 lc rgb "#000000" pt 7
 set linetype 2 lc rgb "#e41a1c" pt 5
@@ -34,7 +34,9 @@ set linetype 7 lc rgb "#a65628" pt 5
 set linetype 8 lc rgb "#f781bf" pt 9
 set linetype 9 lc rgb "#999999" pt 11
 set linetype 10 lc rgb "#66c2a5" pt 13
-set linetype cycle 10
+set linetype 11 lc rgb "#1b9e77" pt 4
+set linetype 12 lc rgb "#d4b000" pt 6
+set linetype cycle 12
 ' 
 
 # ---- sample patterns (slides 13, 17, 20, 22, 29-32, and samplers the talk has not)

@@ -9,7 +9,7 @@
 #define SCENES_RENDER_H
 
 #include "scenes/fan.h"
-#include "scenes/sampling.h"
+#include "scenes/pixel_samples.h"
 #include "scenes/zoneplate.h"
 
 /** The zone plate: the mean of f over the pixel's samples. */

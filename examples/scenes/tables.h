@@ -12,7 +12,7 @@
 
 #include <stddef.h>
 
-#include "scenes/sampling.h"
+#include "scenes/pixel_samples.h"
 
 typedef struct table_row {
 	pixel_tech tech;

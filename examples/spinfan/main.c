@@ -17,15 +17,15 @@
 #include "scenes/measure.h"
 #include "scenes/render.h"
 #include "scenes/report.h"
-#include "scenes/sampling.h"
+#include "scenes/pixel_samples.h"
 #include "scenes/tables.h"
 
 /* Keeps the generate-only timing loops from being optimized away. */
 volatile double timing_sink;
 
 static const char *const sweep_rows[] = {
-	"random-time", "hammersley", "hammersley-fixed", "qs-hilbert", "qs-xor",
-	"qs-row-major", "qs-random-order", "qs-hilbert-fixed", "qs-hilbert-owen",
+	"random-time", "stratified", "sobol", "hammersley", "hammersley-fixed", "qs-hilbert",
+	"qs-xor", "qs-row-major", "qs-random-order", "qs-hilbert-fixed", "qs-hilbert-owen",
 };
 static const uint32_t sweep_spp[] = { 4, 16, 64, 256, 1024 };
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))

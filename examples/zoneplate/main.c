@@ -18,7 +18,7 @@
 #include "scenes/measure.h"
 #include "scenes/render.h"
 #include "scenes/report.h"
-#include "scenes/sampling.h"
+#include "scenes/pixel_samples.h"
 #include "scenes/tables.h"
 #include "scenes/zoneplate.h"
 
@@ -28,7 +28,7 @@ volatile double timing_sink;
 /* The rows of the spp sweep and their spp values (make plots). */
 static const char *const sweep_rows[] = {
 	"random", "jittered", "poisson", "hammersley", "hammersley-owen", "hammersley-fixed",
-	"cmj", "optimized", "optimized-fixed",
+	"cmj", "sobol", "pmj02", "optimized", "optimized-fixed",
 };
 static const uint32_t sweep_spp[] = { 4, 16, 64, 256, 1024 };
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
@@ -538,8 +538,8 @@ int main(int argc, char **argv)
 		/* what this scene saves by not sampling time: samplers made for
 		 * the 2 dimensions it asks for against the same made for 3 */
 		static const pixel_tech extra[] = {
-			{ "jittered", TECH_JITTER, 0, 0 },
-			{ "qs-hilbert", TECH_QS, QRT_MAP_HILBERT, RAND_SHIFT },
+			{ "jittered", TECH_SAMPLER, 0, RAND_FIXED, QRT_TECH_STRATIFIED, 0 },
+			{ "qs-hilbert", TECH_SAMPLER, 0, RAND_FIXED, QRT_TECH_QS_HILBERT, 0 },
 		};
 		double sink = 0.0;
 		size_t e;

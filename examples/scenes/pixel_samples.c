@@ -1,16 +1,17 @@
 /* SPDX-License-Identifier: MIT */
-/* Per-pixel sample sets for the experiments; see scenes/sampling.h. */
+/* Per-pixel sample sets for the experiments; see scenes/pixel_samples.h. */
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
 
 #include "qrt/radical.h"
-#include "scenes/sampling.h"
+#include "scenes/pixel_samples.h"
 
 /* Salts that keep a pixel's streams apart: the points, the shifts or
  * scramble seeds, and the extra uniform coordinates. */
 #define SALT_RAND UINT64_C(0x6a09e667f3bcc909)
 #define SALT_FILL UINT64_C(0x5bd1e9955bd1e995)
+#define SALT_TIME UINT64_C(0x3c6ef372fe94f82b)
 
 static uint64_t mix64(uint64_t z)
 {
@@ -40,6 +41,69 @@ size_t pixel_sampler_scratch_size(const pixel_tech *t, uint32_t spp)
 	return b;
 }
 
+/* TECH_SAMPLER: the plan "pixel:2" (+ "time:1" for 3 dimensions) in the
+ * technique, or with time_apart the time alone in an independent sampler. */
+static int sampler_init(pixel_sampler *S, const pixel_tech *t, unsigned dims, uint32_t spp,
+			uint64_t seed)
+{
+	qrt_plan plan;
+	qrt_sampler_params p;
+	size_t need = 0;
+	int r;
+	if (dims > 3 || qrt_technique_name(t->technique) == NULL)
+		return QRT_EINVAL;
+	r = qrt_technique_check_spp(t->technique, spp);
+	if (r != 0)
+		return r;
+	qrt_plan_init(&plan);
+	S->e_pixel = qrt_plan_add(&plan, "pixel", 2);
+	S->e_time = S->e_time_apart = -1;
+	if (dims == 3 && !t->time_apart)
+		S->e_time = qrt_plan_add(&plan, "time", 1);
+	if (S->e_pixel < 0 || (dims == 3 && !t->time_apart && S->e_time < 0))
+		return QRT_EINVAL;
+	memset(&p, 0, sizeof p);
+	p.technique = t->technique;
+	p.spp = spp;
+	p.seed = seed;
+	r = qrt_sampler_scratch_size(&plan, &p, &need);
+	if (r != 0)
+		return r;
+	if (need > sizeof S->store)
+		return QRT_ENOSPC;
+	r = qrt_sampler_init(&S->main, &plan, &p, need ? S->store : NULL, need);
+	if (r != 0 || dims < 3 || !t->time_apart)
+		return r;
+	qrt_plan_init(&plan);
+	S->e_time_apart = qrt_plan_add(&plan, "time", 1);
+	p.technique = QRT_TECH_INDEPENDENT;
+	p.seed = seed ^ SALT_TIME;
+	return S->e_time_apart < 0 ? QRT_EINVAL : qrt_sampler_init(&S->time, &plan, &p, NULL, 0);
+}
+
+static int sampler_pixel(const pixel_sampler *S, uint32_t px, uint32_t py, double *out)
+{
+	uint32_t s;
+	for (s = 0; s < S->spp; s++) {
+		qrt_sample st;
+		double *p = out + (size_t)s * S->dims;
+		int r = qrt_sampler_start(&S->main, &st, px, py, s);
+		if (r == 0)
+			r = qrt_sampler_get2d(&st, S->e_pixel, p);
+		if (r != 0)
+			return r;
+		if (S->e_time >= 0) {
+			p[2] = qrt_sampler_get1d(&st, S->e_time);
+		} else if (S->e_time_apart >= 0) {
+			r = qrt_sampler_start(&S->time, &st, px, py, s);
+			if (r != 0)
+				return r;
+			p[2] = qrt_sampler_get1d(&st, S->e_time_apart);
+		}
+	}
+	return 0;
+}
+
 static int is_lib_map(int map)
 {
 	return map >= 0 && map < QRT_MAP_COUNT;
@@ -66,9 +130,10 @@ int pixel_sampler_init(pixel_sampler *S, const pixel_tech *t, unsigned dims, uin
 	S->seed = seed;
 	S->scratch = scratch;
 	S->scratch_bytes = scratch_bytes;
-	if ((t->kind == TECH_JITTER || t->kind == TECH_CMJ || t->kind == TECH_QS) &&
-	    g * g != spp)
+	if (t->kind == TECH_QS && g * g != spp)
 		return QRT_EINVAL;
+	if (t->kind == TECH_SAMPLER && t->rand != RAND_FIXED)
+		return QRT_EINVAL; /* the sampler randomizes as its technique does */
 	if (t->rand == RAND_CENTRED && t->kind != TECH_HAMMERSLEY)
 		return QRT_EINVAL;
 	if (t->rand == RAND_OWEN && t->kind != TECH_HAMMERSLEY && t->kind != TECH_QS)
@@ -80,6 +145,8 @@ int pixel_sampler_init(pixel_sampler *S, const pixel_tech *t, unsigned dims, uin
 	if (pixel_sampler_scratch_size(t, spp) > scratch_bytes)
 		return QRT_ENOSPC;
 	switch (t->kind) {
+	case TECH_SAMPLER:
+		return sampler_init(S, t, dims, spp, seed);
 	case TECH_POISSON:
 	case TECH_POISSON_TORUS:
 		S->pp.radius = PIXEL_POISSON_FRACTION * sqrt(2.0 / (sqrt(3.0) * (double)spp));
@@ -91,13 +158,13 @@ int pixel_sampler_init(pixel_sampler *S, const pixel_tech *t, unsigned dims, uin
 		if (t->rand == RAND_OWEN && (UINT32_C(1) << m) != spp)
 			return QRT_EINVAL; /* i/N is a radical inverse only for N = 2^m */
 		for (i = 0; i < spp; i++) {
-			r = qrt_hammersley(i, spp, dims, QRT_SCRAMBLE_NONE, 0, S->fixed + i * dims);
+			r = qrt_hammersley(i, spp, dims, QRT_SCRAMBLE_NONE, 0, S->store + i * dims);
 			if (r != 0)
 				return r;
 			if (t->rand == RAND_CENTRED) {
-				S->fixed[i * dims] += 0.5 / spp;
+				S->store[i * dims] += 0.5 / spp;
 				if ((spp & (spp - 1)) == 0)
-					S->fixed[i * dims + 1] += 0.5 / spp;
+					S->store[i * dims + 1] += 0.5 / spp;
 			}
 		}
 		break;
@@ -212,7 +279,7 @@ static int hammersley_pixel(const pixel_sampler *S, uint64_t ps, double *out)
 	uint32_t s;
 	unsigned d;
 	if (S->tech->rand != RAND_OWEN) {
-		memcpy(out, S->fixed, sizeof(double) * S->spp * S->dims);
+		memcpy(out, S->store, sizeof(double) * S->spp * S->dims);
 		if (S->tech->rand == RAND_SHIFT)
 			shift_dims(S, ps, 0, out);
 		return 0;
@@ -275,19 +342,8 @@ int pixel_sampler_fill(pixel_sampler *S, uint32_t px, uint32_t py, double *out)
 	/* 2D patterns are generated packed into out[] (room: spp*dims >= 2*spp)
 	 * and spread from the back so nothing is overwritten early */
 	switch (S->tech->kind) {
-	case TECH_RANDOM: {
-		qrt_mwc g;
-		qrt_mwc_seed64(&g, ps);
-		for (s = 0; s < S->spp * S->dims; s++)
-			out[s] = qrt_mwc_double(&g);
-		return 0;
-	}
-	case TECH_JITTER:
-		r = qrt_pattern_jitter(out, S->grid, S->grid, ps);
-		break;
-	case TECH_CMJ:
-		r = qrt_pattern_cmj(out, S->grid, S->grid, ps);
-		break;
+	case TECH_SAMPLER:
+		return sampler_pixel(S, px, py, out);
 	case TECH_BESTCAND:
 		r = qrt_bestcandidate(out, S->spp, 0, 0, ps, S->scratch, S->scratch_bytes);
 		break;

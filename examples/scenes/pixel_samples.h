@@ -1,7 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * scenes/sampling.h - per-pixel sample sets for the experiments, built only
- * from libqrt's public samplers (patterns.h, sequences.h, qs.h, radical.h).
+ * scenes/pixel_samples.h - the samples of one pixel for the experiments.
  *
  * A sampler is made for a scene's dimension count: it writes exactly
  * spp * dims numbers per pixel (out[s*dims + d]) and computes nothing else,
@@ -9,24 +8,31 @@
  * coordinate. Dimensions 0, 1 are the position in the pixel, [0,1)^2;
  * dimension 2 (if asked for) is time in [0, 1).
  *
- * Techniques (dimensions >= 2 in brackets):
- *   random      uniform random points [uniform random]
- *   jittered    one point per cell of a sqrt(spp) grid [uniform random:
- *               the talk's "random time"]
+ * Every technique the renderer sampler has comes from it (TECH_SAMPLER:
+ * qrt/sampler.h, plan "pixel:2" or "pixel:2 time:1"), so the tables
+ * measure the code a renderer calls: independent (the talk's random),
+ * stratified (jittered), cmj, sobol, halton, pmj02, the quasi-spectral
+ * maps (time shifted per pixel) and optimized (toroidal shift). With
+ * time_apart set the time comes from a second, independent sampler: the
+ * talk's "random time" is stratified pixel positions with independent time.
+ *
+ * The rest are the experiment's own sets, which qrt/sampler.h does not
+ * offer but the talk's rows and their controls need (dimensions >= 2 in
+ * brackets):
  *   poisson     dart-throwing Poisson-disk, first spp points [random]
  *   poisson-torus  the same with distances on the torus [random]
- *   bestcand    Mitchell's best-candidate [random]          (not in the talk)
- *   cmj         correlated multi-jittered [random]          (not in the talk)
+ *   bestcand    Mitchell's best-candidate [random]
  *   hammersley  (i/N, phi_2(i) [, phi_3(i), ...]) randomized per pixel by
  *               the technique's `rand` (below)
  *   optimized   a fixed 2D table (qrt_optimized_pattern), `rand` as below
  *               [random]
  *   qs          quasi-spectral: jittered cell map(s) of the sqrt(spp) grid,
  *               further dimensions phi_2(s), phi_3(s), ... randomized by
- *               `rand`. The maps of qrt/spatial.h go through qrt_qs_point();
- *               two controls that are not spatial maps are made here:
- *               MAP_ROWMAJOR (s -> (s mod g, s div g)) and MAP_SHUFFLED (a
- *               fresh random permutation of the cells in every pixel).
+ *               `rand`: the unrandomized and Owen-scrambled variants of the
+ *               sampler's qs-* through qrt_qs_point(), and two controls that
+ *               are not spatial maps: MAP_ROWMAJOR (s -> (s mod g, s div g))
+ *               and MAP_SHUFFLED (a fresh random permutation of the cells in
+ *               every pixel).
  *
  * Randomization of the deterministic sets (`rand`):
  *   RAND_FIXED   the same set in every pixel (the unrandomized variant)
@@ -46,10 +52,10 @@
  * the coordinates the technique fixes (qs: dimensions >= 2; optimized: the
  * table). Random streams are seeded per pixel from (seed, px, py), so a
  * pixel's samples do not depend on the order pixels are visited.
- * The code is in sampling.c, linked by the programs and the tests.
+ * The code is in pixel_samples.c, linked by the programs and the tests.
  */
-#ifndef SCENES_SAMPLING_H
-#define SCENES_SAMPLING_H
+#ifndef SCENES_PIXEL_SAMPLES_H
+#define SCENES_PIXEL_SAMPLES_H
 
 #include <stddef.h>
 #include <stdint.h>
@@ -57,15 +63,14 @@
 #include "qrt/mwc.h"
 #include "qrt/patterns.h"
 #include "qrt/qs.h"
+#include "qrt/sampler.h"
 #include "qrt/sequences.h"
 
 enum pixel_kind {
-	TECH_RANDOM,
-	TECH_JITTER,
+	TECH_SAMPLER,  /* qrt/sampler.h */
 	TECH_POISSON,
 	TECH_POISSON_TORUS,
 	TECH_BESTCAND,
-	TECH_CMJ,
 	TECH_HAMMERSLEY,
 	TECH_TABLE,
 	TECH_QS
@@ -102,8 +107,11 @@ typedef struct pixel_tech {
 	int kind;       /* enum pixel_kind */
 	int map;        /* TECH_QS: enum qrt_map, MAP_ROWMAJOR or MAP_SHUFFLED */
 	int rand;       /* enum pixel_rand (hammersley, optimized, qs) */
+	int technique;  /* TECH_SAMPLER: enum qrt_technique */
+	int time_apart; /* TECH_SAMPLER: 1 = time from an independent sampler */
 } pixel_tech;
 
+/* Not to be copied once made: a qrt_sampler may point into `store`. */
 typedef struct pixel_sampler {
 	const pixel_tech *tech;
 	unsigned dims;
@@ -116,7 +124,11 @@ typedef struct pixel_sampler {
 	void *scratch;
 	size_t scratch_bytes;
 	uint64_t poisson_retries; /* dart runs that fell short and were rerun */
-	double fixed[PIXEL_MAX_SPP * PIXEL_MAX_DIMS]; /* hammersley, unrandomized */
+	qrt_sampler main, time;   /* TECH_SAMPLER: plan pixel[, time]; time alone */
+	int e_pixel, e_time;      /* effect handles in main (e_time -1: none) */
+	int e_time_apart;         /* the time effect in `time` (-1: none) */
+	/* hammersley: the unrandomized set; TECH_SAMPLER: the sampler's scratch */
+	double store[PIXEL_MAX_SPP * PIXEL_MAX_DIMS];
 } pixel_sampler;
 
 /** The 64-bit seed of pixel (px, py)'s random streams. */
@@ -127,7 +139,9 @@ size_t pixel_sampler_scratch_size(const pixel_tech *t, uint32_t spp);
 
 /**
  * Prepares a sampler for `dims` dimensions and spp samples per pixel.
- * QRT_EINVAL for dims outside 2..PIXEL_MAX_DIMS, spp = 0 or above PIXEL_MAX_SPP,
+ * QRT_EINVAL for dims outside 2..PIXEL_MAX_DIMS (2..3 for TECH_SAMPLER),
+ * spp = 0 or above PIXEL_MAX_SPP, an spp qrt_technique_check_spp() refuses
+ * (QRT_ERANGE),
  * a non-square spp for the grid techniques (a power of 4 for qs), RAND_OWEN
  * on anything but hammersley or qs, RAND_SYMMETRY on anything but a table,
  * hammersley with spp not a power of 2, RAND_CENTRED on anything but
@@ -144,4 +158,4 @@ int pixel_sampler_init(pixel_sampler *S, const pixel_tech *t, unsigned dims, uin
  */
 int pixel_sampler_fill(pixel_sampler *S, uint32_t px, uint32_t py, double *out);
 
-#endif /* SCENES_SAMPLING_H */
+#endif /* SCENES_PIXEL_SAMPLES_H */
