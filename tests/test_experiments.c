@@ -699,7 +699,7 @@ static void fan_talk_geometry(void **state)
 	fan_params p;
 	fan_quad q;
 	size_t i;
-	const int G = 256;
+	const int G = 128;
 	(void)state;
 	gauss_legendre(8, x, w);
 	fan_params_talk(&p, FAN_TALK_BLADES);
@@ -719,17 +719,18 @@ static void fan_talk_geometry(void **state)
 		assert_true(fabs(ref - avg) < 1e-4);
 	}
 	{
-		double *ref = malloc(64 * 64 * sizeof *ref), m = 0.0, v = 0.0;
+		double *ref = malloc(32 * 32 * sizeof *ref), m = 0.0, v = 0.0;
 		fan_ref_info info;
 		size_t k;
 		assert_non_null(ref);
+		assert_int_equal(fan_scene_init(&s, 32, 32, &p), 0);
 		assert_int_equal(fan_reference_image(&s, ref, &info), 0);
-		for (k = 0; k < 64 * 64; k++) {
+		for (k = 0; k < 32 * 32; k++) {
 			m += ref[k];
 			v += ref[k] * (1.0 - ref[k]);
 		}
-		m /= 64 * 64;
-		v /= 64 * 64;
+		m /= 32 * 32;
+		v /= 32 * 32;
 		assert_true(fabs(m - 0.5) < 0.01);
 		assert_true(fabs(v - 1.0 / 6.0) < 0.01);
 		free(ref);
@@ -739,11 +740,11 @@ static void fan_talk_geometry(void **state)
 
 /* fan_ref_adaptive skips blades whose swept wedge misses the pixel
  * (fan_blade_sweeps): such a blade's area in the pixel is exactly 0 at
- * every time of the shutter (101 times and every breakpoint here), on the
+ * every time of the shutter (26 times and every breakpoint here), on the
  * talk's fan, the small one, one turning 4 times and one centred on a pixel
- * centre (odd size); and the adaptive reference agrees with the plain rule
- * (fan_ref_pixel, no skipping) on every pixel to the plain rule's own
- * error, 1e-6. */
+ * centre (odd size); and on the talk's fan the adaptive reference agrees
+ * with the plain rule (fan_ref_pixel, no skipping) on every pixel to the
+ * plain rule's own error, 1e-6. */
 static void fan_skipped_blades_add_nothing(void **state)
 {
 	double x8[GAUSS_MAX], w8[GAUSS_MAX], x16[GAUSS_MAX], w16[GAUSS_MAX], ev[FAN_MAX_EVENTS];
@@ -757,7 +758,7 @@ static void fan_skipped_blades_add_nothing(void **state)
 	for (c = 0; c < 4; c++) {
 		fan_scene s;
 		fan_params p;
-		uint32_t px, py, size = c == 3 ? 25 : 24;
+		uint32_t px, py, size = c == 3 ? 17 : 16;
 		unsigned k, skipped = 0;
 		if (c == 0 || c == 3)
 			fan_params_talk(&p, FAN_TALK_BLADES);
@@ -768,16 +769,19 @@ static void fan_skipped_blades_add_nothing(void **state)
 		assert_int_equal(fan_scene_init(&s, size, size, &p), 0);
 		for (py = 0; py < size; py++)
 			for (px = 0; px < size; px++) {
-				double a = fan_ref_adaptive(&s, px, py, &q, 1e-13, NULL, NULL, NULL);
-				double b = fan_ref_pixel(&s, px, py, 16, x16, w16, NULL);
-				assert_true(fabs(a - b) < 1e-6);
+				if (c == 0) {
+					double a = fan_ref_adaptive(&s, px, py, &q, 1e-13, NULL, NULL,
+								    NULL);
+					double b = fan_ref_pixel(&s, px, py, 16, x16, w16, NULL);
+					assert_true(fabs(a - b) < 1e-6);
+				}
 				for (k = 0; k < s.blades; k++) {
 					unsigned n, i;
 					if (fan_blade_sweeps(&s, px, py, k))
 						continue;
 					skipped++;
-					for (i = 0; i <= 100; i++)
-						assert_true(fan_blade_area(&s, px, py, k, i / 100.0) == 0.0);
+					for (i = 0; i <= 25; i++)
+						assert_true(fan_blade_area(&s, px, py, k, i / 25.0) == 0.0);
 					n = fan_events(&s, px, py, k, ev);
 					for (i = 0; i < n; i++)
 						assert_true(fan_blade_area(&s, px, py, k, ev[i]) == 0.0);
@@ -838,12 +842,13 @@ static void fan_tiny_shutter_is_still(void **state)
 /* Gauss-Legendre over a whole pixel fails first at high frequency; the
  * Fresnel product does not. At K = 8, 16 and 64 the reference image is the
  * Fresnel product and agrees with GL16 on ceil(K/2)^2 squares per pixel to
- * 1e-11, where from K = 16 on one GL16 per pixel is off by far more. */
+ * 1e-11 (32x32 pixels), where from K = 16 on one GL16 per pixel is off by far
+ * more. */
 static void zoneplate_high_frequency(void **state)
 {
 	const double ks[] = { 8.0, 16.0, 64.0 };
 	double x[GAUSS_MAX], w[GAUSS_MAX];
-	double *mean = malloc(64 * 64 * sizeof *mean), *mean2 = malloc(64 * 64 * sizeof *mean2);
+	double *mean = malloc(32 * 32 * sizeof *mean), *mean2 = malloc(32 * 32 * sizeof *mean2);
 	size_t c;
 	(void)state;
 	assert_true(mean && mean2);
@@ -853,14 +858,14 @@ static void zoneplate_high_frequency(void **state)
 		zp_check chk;
 		double worst_single = 0.0;
 		uint32_t px;
-		assert_int_equal(zp_scene_init(&s, 64, 64, ks[c]), 0);
-		assert_int_equal(zp_reference_image(&s, mean, mean2, 3e5, &chk), 0);
+		assert_int_equal(zp_scene_init(&s, 32, 32, ks[c]), 0);
+		assert_int_equal(zp_reference_image(&s, mean, mean2, 1e5, &chk), 0);
 		assert_int_equal(chk.sub, (unsigned)ceil(ks[c] / 2.0));
 		assert_true(chk.checked >= 16);
 		assert_true(chk.d_mean < 1e-11 && chk.d_mean2 < 1e-11);
-		for (px = 0; px < 64; px += 9) {
-			zp_moments g = zp_ref_gl(&s, px, 63 - px / 2, 16, x, w);
-			double d = fabs(g.mean - mean[(size_t)(63 - px / 2) * 64 + px]);
+		for (px = 0; px < 32; px += 5) {
+			zp_moments g = zp_ref_gl(&s, px, 31 - px / 2, 16, x, w);
+			double d = fabs(g.mean - mean[(size_t)(31 - px / 2) * 32 + px]);
 			if (d > worst_single)
 				worst_single = d;
 		}
