@@ -354,6 +354,8 @@ static void technique_names(void **state)
 
 /* ---- properties ---------------------------------------------------------------- */
 
+static double chi2_uniform(const unsigned *cnt, unsigned bins, double n);
+
 static uint64_t rnd(uint64_t *s)
 {
 	uint64_t z = (*s += UINT64_C(0x9e3779b97f4a7c15));
@@ -711,6 +713,70 @@ static void halton_tables_match_digit_loop(void **state)
 	done(&f);
 }
 
+/* qrt_sobol_owen2d_u32: every power-of-two prefix up to 2^16 points, and
+ * aligned blocks of 2^10 further on (up to index 2^32 - 1), are
+ * (0,m,2)-nets for several seeds; qrt_owen_fast_u32 is the scramble of
+ * dimension 0 under some seed (nested: it keeps the net too); over 16384
+ * seeds, point 12345 is uniform in 256 bins of its top byte and of bits
+ * 8..15 of each coordinate (chi2 below 414.5, probability 1e-9). */
+static void fast_owen_sobol2d(void **state)
+{
+	static uint32_t X[1 << 16], Y[1 << 16];
+	static const uint64_t blocks[] = { UINT64_C(1) << 20, UINT64_C(0xfffffc00), 123456 * 1024 };
+	unsigned cnt[4][256], k, m;
+	uint64_t seed;
+	uint32_t i;
+	(void)state;
+	for (seed = 0; seed < 4; seed++) {
+		for (i = 0; i < (1u << 16); i++) {
+			uint32_t o[2];
+			assert_int_equal(qrt_sobol_owen2d_u32(i, seed * UINT64_C(0x123456789), o), 0);
+			X[i] = o[0];
+			Y[i] = o[1];
+		}
+		for (m = 0; m <= 16; m++)
+			if (!is_net(X, Y, m))
+				fail_msg("seed %u: prefix 2^%u is not a net", (unsigned)seed, m);
+		for (k = 0; k < 3; k++) {
+			for (i = 0; i < 1024; i++) {
+				uint32_t o[2];
+				assert_int_equal(qrt_sobol_owen2d_u32(blocks[k] + i, seed, o), 0);
+				X[i] = o[0];
+				Y[i] = o[1];
+			}
+			assert_true(is_net(X, Y, 10));
+		}
+		/* dimension 0 with qrt_owen_fast_u32 over the unscrambled value:
+		 * still one value per interval of 2^-16 */
+		{
+			static unsigned char seen[1 << 16];
+			memset(seen, 0, sizeof seen);
+			for (i = 0; i < (1u << 16); i++) {
+				uint32_t v;
+				qrt_sobol_u32(i, 0, &v);
+				assert_int_equal(seen[qrt_owen_fast_u32(v, seed) >> 16]++, 0);
+			}
+		}
+	}
+	memset(cnt, 0, sizeof cnt);
+	for (seed = 0; seed < 16384; seed++) {
+		uint32_t o[2];
+		qrt_sobol_owen2d_u32(12345, seed, o);
+		cnt[0][o[0] >> 24]++;
+		cnt[1][o[1] >> 24]++;
+		cnt[2][(o[0] >> 8) & 255]++;
+		cnt[3][(o[1] >> 8) & 255]++;
+	}
+	for (k = 0; k < 4; k++)
+		if (chi2_uniform(cnt[k], 256, 16384) > 414.5)
+			fail_msg("histogram %u: chi2 %.1f", k, chi2_uniform(cnt[k], 256, 16384));
+	{
+		uint32_t o[2];
+		assert_int_equal(qrt_sobol_owen2d_u32(UINT64_C(1) << 32, 0, o), QRT_ERANGE);
+		assert_int_equal(qrt_sobol_owen2d_u32(0, 0, NULL), QRT_EINVAL);
+	}
+}
+
 /* Cells of a 2D effect on the technique's grid: stratified and cmj put one
  * point in each cell of the nx x ny grid (cmj also one in each fine row and
  * column of the N x N grid); qs-* put sample i in the map's cell; every 1D
@@ -1057,6 +1123,14 @@ static void errors_and_limits(void **state)
 	assert_int_equal(qrt_sampler_get_u32(&st, 0, NULL), QRT_EINVAL);
 	assert_int_equal(qrt_sampler_get_u32(&st, 2, u), QRT_EINVAL);
 	assert_true(isnan(qrt_sampler_get1d(NULL, 0)));
+	{
+		qrt_sample zero;
+		double d2[2];
+		memset(&zero, 0, sizeof zero);
+		assert_int_equal(qrt_sampler_get_u32(&zero, 0, u), QRT_EINVAL);
+		assert_int_equal(qrt_sampler_get2d(&zero, 0, d2), QRT_EINVAL);
+		assert_true(isnan(qrt_sampler_get1d(&zero, 1)));
+	}
 	assert_int_equal(qrt_sampler_get2d(&st, 0, NULL), QRT_EINVAL);
 	assert_null(qrt_sampler_plan(NULL));
 	/* index 2^32 - 1 with spp = 2^32, wherever the technique allows it */
@@ -1071,6 +1145,45 @@ static void errors_and_limits(void **state)
 		assert_int_equal(qrt_sampler_start(&f.s, &st, 0, 0, 0xffffffffu), 0);
 		done(&f);
 	}
+}
+
+/* qrt_sobol_fill_u32 (the fast consecutive Sobol' points) equals
+ * qrt_sobol_u32 point by point: from index 0, from odd starts, up to the
+ * last index 2^32 - 1, across its 16-dimension passes and at the last
+ * dimensions; bad arguments are errors. */
+static void sobol_fill_matches(void **state)
+{
+	static uint32_t out[3000 * 40];
+	static const struct {
+		uint64_t i0;
+		size_t n;
+		unsigned d0, dims;
+	} runs[] = {
+		{ 0, 3000, 0, 8 }, { 12345, 1000, 3, 37 }, { 0xffffffffu - 999, 1000, 980, 44 },
+		{ 0xffffffffu, 1, 0, 2 }, { (UINT64_C(1) << 31) - 500, 1000, 1, 16 },
+		{ 7, 1, 1023, 1 },
+	};
+	size_t r, k;
+	unsigned t;
+	uint32_t want;
+	(void)state;
+	for (r = 0; r < sizeof runs / sizeof runs[0]; r++) {
+		assert_int_equal(qrt_sobol_fill_u32(runs[r].i0, runs[r].n, runs[r].d0, runs[r].dims, out), 0);
+		for (k = 0; k < runs[r].n; k++)
+			for (t = 0; t < runs[r].dims; t++) {
+				assert_int_equal(qrt_sobol_u32(runs[r].i0 + k, runs[r].d0 + t, &want), 0);
+				assert_int_equal(out[k * runs[r].dims + t], want);
+			}
+	}
+	out[0] = 7;
+	assert_int_equal(qrt_sobol_fill_u32(0xffffffffu, 2, 0, 2, out), QRT_ERANGE);
+	assert_int_equal(qrt_sobol_fill_u32(UINT64_C(1) << 32, 1, 0, 2, out), QRT_ERANGE);
+	assert_int_equal(qrt_sobol_fill_u32(0, 1, 1023, 2, out), QRT_EINVAL);
+	assert_int_equal(qrt_sobol_fill_u32(0, 1, 1024, 1, out), QRT_EINVAL);
+	assert_int_equal(qrt_sobol_fill_u32(0, 1, 0, 0, out), QRT_EINVAL);
+	assert_int_equal(qrt_sobol_fill_u32(0, 1, 0, 1, NULL), QRT_EINVAL);
+	assert_int_equal(qrt_sobol_fill_u32(0, 0, 0, 1, NULL), 0);
+	assert_int_equal(out[0], 7);
 }
 
 /* Optimized: each pixel's 2D effect is the shipped pattern (as 32-bit
@@ -1129,6 +1242,7 @@ int main(void)
 		cmocka_unit_test(fast_owen_nested_and_balanced),
 		cmocka_unit_test(halton_tables_match_digit_loop),
 		cmocka_unit_test(fast_owen_sobol_nets),
+		cmocka_unit_test(fast_owen_sobol2d),
 		cmocka_unit_test(stratified_grids),
 		cmocka_unit_test(halton_pairwise_stratified),
 		cmocka_unit_test(uniform_marginals),
@@ -1136,6 +1250,7 @@ int main(void)
 		cmocka_unit_test(stratum_point_exact),
 		cmocka_unit_test(errors_and_limits),
 		cmocka_unit_test(optimized_is_shifted_table),
+		cmocka_unit_test(sobol_fill_matches),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
