@@ -22,6 +22,9 @@ EXP_BINS := $(B)/zoneplate$(EXE) $(B)/spinfan$(EXE)
 NOT_TOOLS += scenes
 SCENE_OBJS := $(patsubst %.c,$(B)/tobj/%.o,$(sort $(wildcard examples/scenes/*.c)))
 $(EXP_BINS) $(B)/tests/test_experiments$(EXE): $(SCENE_OBJS)
+# the scene code reports through examples/common/tool.c, which the programs
+# link anyway and the test needs as well
+$(B)/tests/test_experiments$(EXE): $(patsubst %.c,$(B)/tobj/%.o,$(wildcard examples/common/*.c))
 
 .PHONY: experiments experiments-small
 experiments: $(EXP_BINS)

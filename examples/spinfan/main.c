@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/tool.h"
 #include "scenes/fan.h"
 #include "scenes/measure.h"
 #include "scenes/render.h"
@@ -191,6 +192,7 @@ int main(int argc, char **argv)
 	pixel_sampler S0;
 	char path[1200];
 
+	tool_begin("spinfan"); /* a write error on stdout: one line, exit 1 */
 	memset(&R, 0, sizeof R);
 	R.spp = 16;
 	R.reps = 5;

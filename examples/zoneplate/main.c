@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/tool.h"
 #include "qrt/optimized.h"
 #include "scenes/measure.h"
 #include "scenes/render.h"
@@ -259,6 +260,7 @@ int main(int argc, char **argv)
 	zp_check chk;
 	char path[1200];
 
+	tool_begin("zoneplate"); /* a write error on stdout: one line, exit 1 */
 	memset(&R, 0, sizeof R);
 	R.spp = 16;
 	R.reps = 5;

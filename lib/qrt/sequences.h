@@ -112,7 +112,8 @@ QRT_API int qrt_sobol_owen2d_u32(uint64_t i, uint64_t seed, uint32_t out[2]);
 #define QRT_PMJ02_MAX_POINTS (UINT32_C(1) << 16)
 
 /**
- * Bytes of scratch qrt_pmj02() needs for n points (0 for n out of range).
+ * Bytes of scratch qrt_pmj02() needs for n points (0 for n out of range);
+ * any alignment (the size includes the slack to align it).
  */
 QRT_API size_t qrt_pmj02_scratch_size(size_t n);
 
