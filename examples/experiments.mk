@@ -2,9 +2,9 @@
 # The talk's two rendering experiments (docs/experiments.md):
 #   make experiments        256x256; tables in $(B)/experiments/*.txt,
 #                           images in $(B)/experiments/*.pgm
-#   make experiments-small  64x64, one timing run, no images (smoke run of
-#                           make check, and the demo step), and the rows that
-#                           cannot reach 256 samples per pixel saying so
+#   make experiments-small  32x32, no images: every row, a timed run of a few,
+#                           and the rows that cannot reach 256 samples per
+#                           pixel saying so (a smoke run in make check)
 #   make plots              the figures of docs/experiments.md and
 #                           docs/samplers.md, PNG in docs/img/ (gnuplot, libpng)
 # The zone plate runs twice: at 2x Nyquist (the scale whose random-sampling
@@ -40,9 +40,15 @@ experiments: $(EXP_BINS)
 	./$(B)/spinfan$(EXE) --turn 1 --no-timing --out $(EXP_OUT)/slow > $(EXP_OUT)/spinfan_turn1.txt
 	@cat $(EXP_OUT)/spinfan_turn1.txt
 
+# Every row of both programs at 32x32 without timing (the tables at 64x64
+# are pinned by tests/test_experiments.c), the timed path on a few rows, and
+# a count one row cannot reach. Under qemu-i386 (-m32) x87 arithmetic is
+# emulated, so this stays small.
 experiments-small: $(EXP_BINS)
-	$(TEST_WRAPPER) ./$(B)/zoneplate$(EXE) --size 64 --nyq 2 --reps 1 --no-images
-	$(TEST_WRAPPER) ./$(B)/spinfan$(EXE) --size 64 --reps 1 --no-images
+	$(TEST_WRAPPER) ./$(B)/zoneplate$(EXE) --size 32 --nyq 2 --no-timing --no-images
+	$(TEST_WRAPPER) ./$(B)/spinfan$(EXE) --size 32 --no-timing --no-images
+	$(TEST_WRAPPER) ./$(B)/zoneplate$(EXE) --size 32 --nyq 2 --reps 1 --no-images --rows random,jittered,optimized
+	$(TEST_WRAPPER) ./$(B)/spinfan$(EXE) --size 32 --reps 1 --no-images --rows random-time,qs-hilbert
 	@out=$$($(TEST_WRAPPER) ./$(B)/zoneplate$(EXE) --size 8 --spp 256 --no-timing --no-images \
 	    --rows random,poisson-torus,jittered,optimized) || { echo "zoneplate --spp 256 failed"; exit 1; }; \
 	  echo "$$out" | grep -q "^poisson-torus  *cannot reach 256 points" && \
