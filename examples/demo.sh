@@ -74,3 +74,10 @@ echo
 echo "== the talk's experiments, reduced to 64x64 (full size: make experiments; docs/experiments.md)"
 "$B/zoneplate" --size 64 --nyq 2 --reps 1 --no-images
 "$B/spinfan" --size 64 --reps 1 --no-images
+
+echo
+echo "== qrt-trace: the built-in scene 'all' (motion blur, depth of field, an area light, glossy"
+echo "   bounces) at 128x128, 64 samples per pixel, Owen-scrambled Sobol' (docs/tracer.md)"
+"$B/qrt-trace" all --size 128x128 --spp 64 --sampler sobol -j 2 --stats \
+	-o "$OUT/trace-all.png" 2>&1 | sed 's/^/   /'
+echo "   the image: $OUT/trace-all.png"

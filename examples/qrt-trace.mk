@@ -50,3 +50,32 @@ check-trace: $(TRACE_TEST) $(TRACE_BIN)
 	$(TEST_WRAPPER) ./$(TRACE_TEST)
 	@TRACE="$(TEST_WRAPPER) ./$(TRACE_BIN)" B=$(B) sh tests/trace/cli.sh
 CHECK_EXTRA += check-trace
+
+# ---- references and the study (docs/tracer.md) ----------------------------------
+#   make tracer-refs    each built-in scene at TRACER_SIZE, independent
+#                       sampling at TRACER_REF_SPP, with its standard error
+#                       (kept in $(B)/tracer/ref/, out of git; rerun only when
+#                       missing)
+#   make tracer-study   the sweep spp = 1 .. TRACER_MAX_SPP over every
+#                       technique and scene, then tables and plots into docs/
+#   make tracer-report  only the tables and plots, from the last sweep
+# The defaults take about 25 minutes of CPU on this machine class (half of it
+# the references, run on TRACER_JOBS threads).
+TRACER_SIZE ?= 64x64
+TRACER_REF_SPP ?= 65536
+TRACER_MAX_SPP ?= 1024
+TRACER_JOBS ?= 2
+TRACER_DOCS ?= docs
+TRACER_ENV = TRACE=./$(TRACE_BIN) OUT=$(B)/tracer SIZE=$(TRACER_SIZE) \
+	REF_SPP=$(TRACER_REF_SPP) MAX_SPP=$(TRACER_MAX_SPP) REF_JOBS=$(TRACER_JOBS) \
+	DOCS=$(TRACER_DOCS) STUDY_CMD="make tracer-study TRACER_SIZE=$(TRACER_SIZE) \
+	TRACER_REF_SPP=$(TRACER_REF_SPP) TRACER_MAX_SPP=$(TRACER_MAX_SPP)"
+
+.PHONY: tracer-refs tracer-study tracer-report
+tracer-refs: $(TRACE_BIN)
+	@$(TRACER_ENV) nice sh $(TRACE_DIR)/study.sh refs
+tracer-study: tracer-refs
+	@$(TRACER_ENV) nice sh $(TRACE_DIR)/study.sh sweep
+	@$(TRACER_ENV) sh $(TRACE_DIR)/study.sh report
+tracer-report:
+	@$(TRACER_ENV) sh $(TRACE_DIR)/study.sh report

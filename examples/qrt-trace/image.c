@@ -126,6 +126,16 @@ fail:
 	return -1;
 }
 
+#ifdef TRACE_NO_PNG
+int trace_write_png(const char *path, const float *rgb, int w, int h, char *err, size_t errlen)
+{
+	(void)rgb;
+	(void)w;
+	(void)h;
+	snprintf(err, errlen, "cannot write %s: this build has no libpng (write a .pfm)", path);
+	return -1;
+}
+#else
 /* The sRGB transfer function (IEC 61966-2-1), clamped to [0, 1]. */
 static unsigned char to_srgb8(float v)
 {
@@ -138,16 +148,6 @@ static unsigned char to_srgb8(float v)
 	return (unsigned char)floor(s * 255 + 0.5);
 }
 
-#ifdef TRACE_NO_PNG
-int trace_write_png(const char *path, const float *rgb, int w, int h, char *err, size_t errlen)
-{
-	(void)rgb;
-	(void)w;
-	(void)h;
-	snprintf(err, errlen, "cannot write %s: this build has no libpng (write a .pfm)", path);
-	return -1;
-}
-#else
 struct png_err {
 	jmp_buf jb;
 	char msg[120];

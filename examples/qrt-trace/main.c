@@ -323,7 +323,7 @@ int main(int argc, char **argv)
 			sesum += (double)R.se[k] * R.se[k];
 		if (stats)
 			fprintf(stderr,
-			"time: %s %dx%d spp %u %s plan %s -j %d: cpu %.3f s, wall %.3f s, "
+			"time: %s %dx%d spp %u %s plan %s -j %d: cpu %.6f s, wall %.6f s, "
 			"cpu %.1f ns/pixel, %.2f ns/sample\n",
 			scene_arg, R.width, R.height, R.spp, technique, all ? "all" : "scene",
 			R.threads, c1 - c0, t1 - t0, 1e9 * (c1 - c0) / px,
