@@ -59,8 +59,8 @@ CHECK_EXTRA += check-trace
 #   make tracer-study   the sweep spp = 1 .. TRACER_MAX_SPP over every
 #                       technique and scene, then tables and plots into docs/
 #   make tracer-report  only the tables and plots, from the last sweep
-# The defaults take about 25 minutes of CPU on this machine class (half of it
-# the references, run on TRACER_JOBS threads).
+# The defaults took about 15 minutes of CPU here (8 of them the references,
+# run on TRACER_JOBS threads); 50 minutes of wall time on 2 shared cores.
 TRACER_SIZE ?= 64x64
 TRACER_REF_SPP ?= 65536
 TRACER_MAX_SPP ?= 1024

@@ -9,7 +9,7 @@
  *
  * SCENE is a built-in name (aa, soft, dof, motion, glossy, all) or a scene
  * file. On stderr: the plan ("plan: pixel:2 ..."), a progress bar when
- * stderr is a terminal; with --stats "time: ..." and "se: ..." lines, with
+ * stderr is a terminal; with --stats "time: ...", "draws: ..." and "se: ..." lines, with
  * --ref an "rms: ..." line.
  * Exit 0; 1 when rendering or writing fails; 2 for bad arguments or a bad
  * scene (one line on stderr). See docs/tracer.md.
@@ -62,7 +62,8 @@ static void help(FILE *f)
 		   "  --seed S       the sampler's seed (default 1)\n"
 		   "  --ref REF.pfm  print the RMS difference from REF (\"rms: ...\")\n"
 		   "  --se FILE.pfm  write each pixel's standard error (needs spp >= 2)\n"
-		   "  --stats        print the render time (\"time: ...\") and the RMS standard\n"
+		   "  --stats        print the render time (\"time: ...\"), the sampler dimensions\n"
+		   "                 drawn per sample (\"draws: ...\") and the RMS standard\n"
 		   "                 error of the pixels (\"se: ...\")\n");
 }
 
@@ -328,6 +329,9 @@ int main(int argc, char **argv)
 			scene_arg, R.width, R.height, R.spp, technique, all ? "all" : "scene",
 			R.threads, c1 - c0, t1 - t0, 1e9 * (c1 - c0) / px,
 			1e9 * (c1 - c0) / (px * R.spp));
+		if (stats)
+			fprintf(stderr, "draws: %.4f sampler dimensions per sample\n",
+				(double)R.draws / (px * R.spp));
 		if (stats && R.spp >= 2)
 			fprintf(stderr, "se: %.6g (RMS of the pixels' standard errors)\n",
 				sqrt(sesum / (double)n));

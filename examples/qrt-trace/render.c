@@ -74,10 +74,24 @@ static v3 bsdf_eval(const trace_material *m, v3 n, v3 wo, v3 wi)
 struct ctx {
 	const trace_scene *sc;
 	const trace_plan *pl;
-	qrt_sample st; /* the sample being traced */
+	qrt_sample st;  /* the sample being traced */
+	uint64_t draws; /* dimensions drawn (a 2D effect counts 2) */
 };
 
-static void add_point_lights(const struct ctx *C, const trace_material *m, v3 p, v3 n, v3 wo,
+/* Every random number of a render comes through these two. */
+static double get1(struct ctx *C, int effect)
+{
+	C->draws += 1;
+	return qrt_sampler_get1d(&C->st, effect);
+}
+
+static void get2(struct ctx *C, int effect, double u[2])
+{
+	C->draws += 2;
+	qrt_sampler_get2d(&C->st, effect, u);
+}
+
+static void add_point_lights(struct ctx *C, const trace_material *m, v3 p, v3 n, v3 wo,
 			     double time, v3 beta, v3 *L)
 {
 	const trace_scene *sc = C->sc;
@@ -106,7 +120,7 @@ static void add_point_lights(const struct ctx *C, const trace_material *m, v3 p,
 	}
 }
 
-static void add_area_lights(const struct ctx *C, int v, const trace_material *m, v3 p, v3 n,
+static void add_area_lights(struct ctx *C, int v, const trace_material *m, v3 p, v3 n,
 			    v3 wo, double time, v3 beta, v3 *L)
 {
 	const trace_scene *sc = C->sc;
@@ -116,7 +130,7 @@ static void add_area_lights(const struct ctx *C, int v, const trace_material *m,
 		const trace_light *l;
 		const trace_object *o;
 		v3 q, wi, f;
-		qrt_sampler_get2d(&C->st, C->pl->light[v][j], u);
+		get2(C, C->pl->light[v][j], u);
 		if (j >= sc->nareas || !m)
 			continue; /* --plan all: drawn, not needed */
 		l = &sc->lights[sc->area_index[j]];
@@ -147,23 +161,22 @@ static v3 path(struct ctx *C, uint32_t x, uint32_t y, int W, int H)
 	const trace_scene *sc = C->sc;
 	const trace_plan *pl = C->pl;
 	const trace_camera *cam = &sc->cam;
-	const qrt_sample *S = &C->st;
 	v3 L = v3make(0, 0, 0), beta = v3make(1, 1, 1), org, dir;
 	double u[2], time = sc->t0, sx, sy;
 	int v, specular = 1;
 
-	qrt_sampler_get2d(S, pl->pixel, u);
+	get2(C, pl->pixel, u);
 	sx = (2 * (x + u[0]) / W - 1) * cam->tanv * W / H;
 	sy = (1 - 2 * (y + u[1]) / H) * cam->tanv;
 	dir = v3mad(v3mad(cam->fwd, cam->right, sx), cam->upv, sy);
 	org = cam->eye;
 	if (pl->time >= 0)
-		time = sc->t0 + qrt_sampler_get1d(S, pl->time) * (sc->t1 - sc->t0);
+		time = sc->t0 + get1(C, pl->time) * (sc->t1 - sc->t0);
 	if (pl->lens >= 0) {
 		/* the point seen in focus, through a point of the lens */
 		v3 f = v3mad(cam->eye, dir, cam->focus);
 		double lx, ly;
-		qrt_sampler_get2d(S, pl->lens, u);
+		get2(C, pl->lens, u);
 		concentric(u, &lx, &ly);
 		org = v3mad(v3mad(cam->eye, cam->right, lx * cam->aperture), cam->upv,
 			    ly * cam->aperture);
@@ -203,14 +216,14 @@ static v3 path(struct ctx *C, uint32_t x, uint32_t y, int W, int H)
 
 		if (m->kind == TRACE_MIRROR) {
 			if (pl->bsdf[v] >= 0)
-				qrt_sampler_get2d(S, pl->bsdf[v], u); /* declared, not needed */
+				get2(C, pl->bsdf[v], u); /* declared, not needed */
 			dir = v3sub(v3scale(h.n, 2 * v3dot(h.n, wo)), wo);
 			beta = v3mul(beta, m->color);
 			specular = 1;
 		} else {
 			v3 t, b, nl;
 			double dx, dy, dz;
-			qrt_sampler_get2d(S, pl->bsdf[v], u);
+			get2(C, pl->bsdf[v], u);
 			if (m->kind == TRACE_LAMBERT) {
 				/* cosine-weighted: f cos / pdf = color */
 				nl = h.n;
@@ -240,7 +253,7 @@ static v3 path(struct ctx *C, uint32_t x, uint32_t y, int W, int H)
 			specular = 0;
 		}
 		if (pl->rr[v] >= 0) {
-			double q = v3max(beta), r = qrt_sampler_get1d(S, pl->rr[v]);
+			double q = v3max(beta), r = get1(C, pl->rr[v]);
 			if (sc->roulette >= 0 && v >= sc->roulette) {
 				if (q < 1) {
 					if (!(r < q))
@@ -290,6 +303,7 @@ static void work(void *arg)
 	int W = R->width, H = R->height;
 	C.sc = R->sc;
 	C.pl = R->pl;
+	C.draws = 0;
 	for (;;) {
 		int y, x;
 		trace_mutex_lock(sh->mu);
@@ -328,6 +342,8 @@ static void work(void *arg)
 			}
 		}
 		trace_mutex_lock(sh->mu);
+		R->draws += C.draws;
+		C.draws = 0;
 		sh->rows_done++;
 		if (R->progress) {
 			time_t now = time(NULL);
@@ -354,6 +370,7 @@ int trace_render_run(trace_render *R, char *err, size_t errlen)
 	}
 	memset(&sh, 0, sizeof sh);
 	memset(&sp, 0, sizeof sp);
+	R->draws = 0;
 	sp.technique = R->technique;
 	sp.spp = R->spp;
 	sp.seed = R->seed;

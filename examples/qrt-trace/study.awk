@@ -1,19 +1,32 @@
 # SPDX-License-Identifier: MIT
-# The tracer study's report (run by study.sh report): reads "scene se" lines
-# (the references' RMS standard errors), then the rows "scene technique plan
-# spp rms_measured cpu_seconds"; writes the markdown tables on stdout and
-# the plot data into plotdir. Variables: px (pixels per image), plotdir,
-# size, refspp, maxspp, cmd.
+# The tracer study's report (run by study.sh report). Reads three files:
+# "scene se" lines (the references' RMS standard errors); the rows "scene
+# technique plan spp seed rms_measured cpu_seconds draws_per_sample"; the
+# cost rows "scene technique plan spp least_cpu_seconds draws_per_sample".
+# Writes the markdown tables on stdout and the plot data into plotdir.
+# Variables: px (pixels per image), plotdir, size, refspp, maxspp, cmd,
+# seed (of the main tables), plan_seeds, seed_techs, crepeat.
 
 function sq(x) { return x * x }
 function fmt(x) { return x == "" ? "-" : sprintf("%.3g", x) }
 function key(s, t, p) { return s SUBSEP t SUBSEP p }
 function ident(s) { gsub(/-/, "_", s); return s }
 
-FNR == NR { se[$1] = $2; nscene++; scene[nscene] = $1; next }
+FNR == 1 { file++ }
+file == 1 { se[$1] = $2; nscene++; scene[nscene] = $1; next }
 /^#/ { next }
+file == 3 { cost[$1, $2, $3] = $5 + 0; cdraws[$1, $2, $3] = $6 + 0; cspp = $4; next }
 {
-	s = $1; t = $2; p = $3; n = $4 + 0; rms = $5 + 0; cpu = $6 + 0
+	# every seed: the plan comparison
+	s = $1; t = $2; p = $3; n = $4 + 0; sd = $5; rms = $6 + 0
+	mse[s, t, p, n, sd] = sq(rms) - sq(se[s])
+	if (!((s, t, p, n, sd) in seedseen)) {
+		seedseen[s, t, p, n, sd] = 1
+		nseeds[s, t, p, n]++
+		seedlist[s, t, p, n] = seedlist[s, t, p, n] " " sd
+	}
+	if (sd != seed) next
+	cpu = $7 + 0
 	if (!((s, t) in seen_t)) {
 		seen_t[s, t] = 1
 		if (!(t in tech_i)) { ntech++; tech[ntech] = t; tech_i[t] = ntech }
@@ -128,44 +141,83 @@ END {
 	# ---- plan all against the scene's plan
 	print "## The scene's plan against `--plan all`"
 	print ""
-	print "At 64 spp: RMS(all) / RMS(scene) and, in brackets, time(all) / time(scene)."
+	print "Accuracy: RMS(--plan all) / RMS(scene's plan) at 64 spp, reference noise subtracted; for"
+	print seed_techs " the mean square error is averaged over the seeds " plan_seeds " first (a"
+	print "single seed's RMS moves by several percent). The padded techniques give bit-identical"
+	print "images with both plans wherever the added effects are not used, so their ratio is 1."
 	print ""
 	printf "| technique |"; for (i = 1; i <= nscene; i++) printf " %s |", scene[i]; print ""
 	printf "| --- |"; for (i = 1; i <= nscene; i++) printf " ---: |"; print ""
-	worse = cheaper = dearer = total = 0
+	total = same = worse = sig = 0
 	for (j = 1; j <= ntech; j++) {
 		t = tech[j]
-		if (!((scene[1], t, "all", 1) in has) && !((scene[1], t, "all", 4) in has)) continue
+		if (!((scene[1], t, "all", 4) in nseeds) && !((scene[1], t, "all", 1) in nseeds)) continue
 		printf "| %s |", t
 		for (i = 1; i <= nscene; i++) {
 			s = scene[i]
-			if (((s, t, "all", 64) in has) && meas[s, t, "scene", 64] > 0)
-				printf " %.3f (%.2f) |", meas[s, t, "all", 64] / meas[s, t, "scene", 64],
-				       us[s, t, "all", 64] / us[s, t, "scene", 64]
-			else printf " - |"
 			pf = plotdir "/" s "." t ".plan.dat"
-			print "# spp rms_all/rms_scene time_all/time_scene (measured RMS)" > pf
-			for (n = 1; n <= nmax; n *= 2)
-				if ((s, t, "all", n) in has) {
-					if (meas[s, t, "scene", n] > 0 && us[s, t, "scene", n] > 0)
-						printf "%d %.6g %.6g\n", n, meas[s, t, "all", n] / meas[s, t, "scene", n],
-						       us[s, t, "all", n] / us[s, t, "scene", n] >> pf
-					total++
-					if (meas[s, t, "scene", n] > meas[s, t, "all", n]) {
-						worse++
-						wlist = wlist sprintf(" %s/%s/%d (%.4g > %.4g)", s, t, n, meas[s, t, "scene", n], meas[s, t, "all", n])
-					}
-					if (meas[s, t, "scene", n] == meas[s, t, "all", n]) same++
-					if (us[s, t, "scene", n] < us[s, t, "all", n]) cheaper++
-					else dearer_list = dearer_list sprintf(" %s/%s/%d", s, t, n)
+			print "# spp rms_all/rms_scene (mean square over the seeds, reference noise subtracted)" > pf
+			for (n = 1; n <= nmax; n *= 2) {
+				if (!((s, t, "all", n) in nseeds)) continue
+				k = split(seedlist[s, t, "all", n], sl_, " ")
+				ma = msc = dsum = dsq = 0; m = 0
+				for (q = 1; q <= k; q++) {
+					if (!((s, t, "scene", n, sl_[q]) in mse)) continue
+					a_ = mse[s, t, "all", n, sl_[q]]; c_ = mse[s, t, "scene", n, sl_[q]]
+					ma += a_; msc += c_; dsum += c_ - a_; dsq += sq(c_ - a_); m++
 				}
+				if (m == 0) continue
+				ma /= m; msc /= m
+				r = (msc > 0 && ma > 0) ? sqrt(ma / msc) : 1
+				printf "%d %.6g\n", n, r >> pf
+				if (n == 64) printf " %.3f |", r
+				total++
+				dm = dsum / m
+				dse = 0
+				if (m > 1 && dsq - m * sq(dm) > 0) dse = sqrt((dsq - m * sq(dm)) / (m - 1) / m)
+				if (dsum == 0) same++
+				else if (dm > 0) {
+					worse++
+					flag = (m > 1 && dm > 2 * dse) ? 1 : 0
+					sig += flag
+					wlist = wlist sprintf(" %s/%s/%d (RMS %.4g against %.4g%s)", s, t, n,
+						sqrt(msc > 0 ? msc : 0), sqrt(ma > 0 ? ma : 0), flag ? ", beyond 2 standard errors over the seeds" : "")
+				}
+			}
+			if (!((s, t, "all", 64) in nseeds)) printf " - |"
 		}
 		print ""
 	}
 	print ""
-	printf "Over all %d (scene, technique, spp) pairs: the scene's plan has the same RMS as --plan all in %d,\n", total, same
-	printf "a lower one in %d, a higher one in %d%s.\n", total - same - worse, worse, worse ? ":" wlist : ""
-	printf "It is cheaper in %d of %d%s.\n", cheaper, total, cheaper < total ? " (not in:" dearer_list ")" : ""
+	printf "Over all %d (scene, technique, spp) comparisons the scene's plan has the same RMS as\n", total
+	printf "--plan all in %d, a lower one in %d and a higher one in %d", same, total - same - worse, worse
+	printf " (%d of them by more than 2 standard errors over the seeds)%s\n", sig, worse ? ":" wlist "." : "."
+	print ""
+	print "Cost at " cspp " spp: CPU time with --plan all / with the scene's plan (the least of " crepeat
+	print "runs of each, run in turn), and the sampler dimensions drawn per sample (scene -> all)."
+	print ""
+	printf "| technique |"; for (i = 1; i <= nscene; i++) printf " %s |", scene[i]; print ""
+	printf "| --- |"; for (i = 1; i <= nscene; i++) printf " ---: |"; print ""
+	ctotal = ccheap = 0; clist = ""
+	for (j = 1; j <= ntech; j++) {
+		t = tech[j]
+		if (!((scene[1], t, "scene") in cost)) continue
+		printf "| %s |", t
+		for (i = 1; i <= nscene; i++) {
+			s = scene[i]
+			if (!((s, t, "scene") in cost)) { printf " - |"; continue }
+			tr = cost[s, t, "scene"] > 0 ? cost[s, t, "all"] / cost[s, t, "scene"] : 0
+			printf " %.2f (%.2f -> %.2f) |", tr, cdraws[s, t, "scene"], cdraws[s, t, "all"]
+			ctotal++
+			if (tr > 1) ccheap++
+			else clist = clist sprintf(" %s/%s (%.3f)", s, t, tr)
+			if (cdraws[s, t, "scene"] < cdraws[s, t, "all"]) cfewer++
+		}
+		print ""
+	}
+	print ""
+	printf "The scene's plan draws fewer dimensions per sample in %d of %d cases and takes less\n", cfewer, ctotal
+	printf "CPU time in %d of %d%s\n", ccheap, ctotal, ccheap < ctotal ? " (not in:" clist ")." : "."
 	print ""
 
 	# ---- full tables

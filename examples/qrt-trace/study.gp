@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The tracer study's figures (run by study.sh report). Variables from the
-# command line: dir (plot data), img (output folder), scenes, techs, ptechs.
+# command line: dir (plot data), img (output folder), scenes, techs, ptechs,
+# stechs and nseeds (the techniques run with several seeds, how many).
 load dir . '/labels.gp'
 
 set terminal pngcairo size 900,640 font 'DejaVu Sans,11'
@@ -32,7 +33,7 @@ do for [s in scenes] {
 		with linespoints lw 1.5 pt (i % 13) + 1 lc rgb tcolor(i) title word(techs, i)
 }
 
-# --plan all against the scene's plan: ratios, one panel per scene
+# --plan all against the scene's plan: the RMS ratio, one panel per scene
 set terminal pngcairo size 1500,900 font 'DejaVu Sans,10'
 pdat(s, t) = sprintf('%s/%s.%s.plan.dat', dir, s, t)
 unset logscale y
@@ -41,15 +42,12 @@ set format x '%g'
 set xlabel 'samples per pixel'
 set ylabel 'ratio'
 set key inside top right
-do for [q = 2:3] {
-	set output sprintf('%s/tracer-plan-%s.png', img, q == 2 ? 'rms' : 'time')
-	set multiplot layout 2,3 title (q == 2 ? \
-		"RMS error with --plan all / with the scene's own plan (1: no cost in accuracy)" : \
-		"CPU time with --plan all / with the scene's own plan")
-	do for [s in scenes] {
-		set title s
-		plot for [i = 1:words(ptechs)] pdat(s, word(ptechs, i)) using 1:q \
-			with linespoints lw 1.5 pt (i % 13) + 1 lc rgb tcolor(i) title word(ptechs, i)
-	}
-	unset multiplot
+set output sprintf('%s/tracer-plan-rms.png', img)
+set multiplot layout 2,3 title \
+	sprintf("RMS error with --plan all / with the scene's own plan (1: no cost in accuracy; %s: mean square over %d seeds)", stechs, nseeds)
+do for [s in scenes] {
+	set title s
+	plot for [i = 1:words(ptechs)] pdat(s, word(ptechs, i)) using 1:2 \
+		with linespoints lw 1.5 pt (i % 13) + 1 lc rgb tcolor(i) title word(ptechs, i)
 }
+unset multiplot

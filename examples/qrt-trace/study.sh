@@ -9,7 +9,14 @@
 #                    (the counts each technique accepts), RMS error against
 #                    the reference and CPU time per pixel, with the scene's
 #                    own plan; halton and the padded techniques also with
-#                    --plan all. Rows into $OUT/study/rows.txt.
+#                    --plan all, halton with the seeds $PLAN_SEEDS (its RMS
+#                    moves by several percent from seed to seed, more than
+#                    the plans differ in some scenes). Then the cost of each
+#                    plan at $COST_SPP spp: the two plans rendered in turn
+#                    $COST_REPEAT times, the least CPU time of each kept
+#                    (single runs vary by tens of percent on a shared
+#                    machine), and the dimensions drawn per sample. Rows into
+#                    $OUT/study/rows.txt and cost.txt.
 #   study.sh report  tables (docs/tracer-study.md) and plots (docs/img/) from
 #                    the rows.
 #
@@ -33,6 +40,11 @@ TECHS=${TECHS:-independent stratified halton sobol pmj02 cmj qs-hilbert qs-morto
 # --plan all against the scene's plan: halton (later effects move to higher
 # bases) and the padded techniques (they should only cost time)
 PLAN_TECHS=${PLAN_TECHS:-halton independent stratified sobol pmj02 cmj optimized}
+# techniques whose --plan all runs are repeated with several seeds
+SEED_TECHS=${SEED_TECHS:-halton}
+PLAN_SEEDS=${PLAN_SEEDS:-1 2 3 4}
+COST_SPP=${COST_SPP:-64}
+COST_REPEAT=${COST_REPEAT:-5}
 DOCS=${DOCS:-docs}
 SEED=${SEED:-1}
 
@@ -67,14 +79,21 @@ refs() {
 	done
 }
 
-# one render: prints "scene tech plan spp rms cpu_s"
+# one render (scene tech plan spp seed): prints "scene tech plan spp seed
+# rms cpu_s draws_per_sample"
 one() {
 	log="$OUT/study/last.log"
-	$TRACE "$1" --size "$SIZE" --spp "$4" --sampler "$2" --plan "$3" --seed "$SEED" -j 1 \
+	$TRACE "$1" --size "$SIZE" --spp "$4" --sampler "$2" --plan "$3" --seed "$5" -j 1 \
 		--ref "$OUT/ref/$1.$SIZE.$REF_SPP.pfm" --stats 2> "$log" || { cat "$log" >&2; exit 1; }
 	rms=$(sed -n 's/^rms: //p' "$log")
 	cpu=$(sed -n 's/^time: .*: cpu \([^ ]*\) s, .*/\1/p' "$log")
-	echo "$1 $2 $3 $4 $rms $cpu"
+	draws=$(sed -n 's/^draws: \([^ ]*\) .*/\1/p' "$log")
+	echo "$1 $2 $3 $4 $5 $rms $cpu $draws"
+}
+
+in_list() {
+	case " $2 " in *" $1 "*) return 0 ;; esac
+	return 1
 }
 
 sweep() {
@@ -85,24 +104,56 @@ sweep() {
 	rows="$OUT/study/rows.txt"
 	{
 		echo "# qrt-trace study: size $SIZE, reference $REF_SPP spp (independent, seed $REF_SEED), seed $SEED"
-		echo "# scene technique plan spp rms_measured cpu_seconds"
+		echo "# scene technique plan spp seed rms_measured cpu_seconds draws_per_sample"
 	} > "$rows.tmp"
 	for s in $SCENES; do
 		for t in $TECHS; do
 			for n in $(spp_list "$t"); do
-				one "$s" "$t" scene "$n" >> "$rows.tmp"
+				one "$s" "$t" scene "$n" "$SEED" >> "$rows.tmp"
 			done
-			case " $PLAN_TECHS " in
-			*" $t "*)
-				for n in $(spp_list "$t"); do
-					one "$s" "$t" all "$n" >> "$rows.tmp"
-				done ;;
-			esac
+			if in_list "$t" "$PLAN_TECHS"; then
+				seeds=$SEED
+				in_list "$t" "$SEED_TECHS" && seeds=$PLAN_SEEDS
+				for seed in $seeds; do
+					for n in $(spp_list "$t"); do
+						[ "$seed" = "$SEED" ] || one "$s" "$t" scene "$n" "$seed" >> "$rows.tmp"
+						one "$s" "$t" all "$n" "$seed" >> "$rows.tmp"
+					done
+				done
+			fi
 			echo "  $s $t done" >&2
 		done
 	done
 	mv "$rows.tmp" "$rows"
 	echo "wrote $rows ($(grep -vc '^#' "$rows") renders)"
+
+	cost="$OUT/study/cost.txt"
+	echo "# scene technique plan spp least_cpu_seconds draws_per_sample (of $COST_REPEAT runs)" > "$cost.tmp"
+	for s in $SCENES; do
+		for t in $PLAN_TECHS; do
+			n=$COST_SPP
+			[ "$t" = optimized ] && n=64
+			best_scene= best_all=
+			k=0
+			while [ $k -lt "$COST_REPEAT" ]; do
+				for p in scene all; do
+					set -- $(one "$s" "$t" $p "$n" "$SEED")
+					if [ $p = scene ]; then
+						best_scene=$(echo "$7 ${best_scene:-$7}" | awk '{ print ($1 < $2) ? $1 : $2 }')
+						d_scene=$8
+					else
+						best_all=$(echo "$7 ${best_all:-$7}" | awk '{ print ($1 < $2) ? $1 : $2 }')
+						d_all=$8
+					fi
+				done
+				k=$((k + 1))
+			done
+			echo "$s $t scene $n $best_scene $d_scene" >> "$cost.tmp"
+			echo "$s $t all $n $best_all $d_all" >> "$cost.tmp"
+		done
+	done
+	mv "$cost.tmp" "$cost"
+	echo "wrote $cost"
 }
 
 report() {
@@ -116,10 +167,13 @@ report() {
 	done > "$OUT/study/se.txt"
 	awk -v px="$px" -v plotdir="$OUT/study/plot" -v size="$SIZE" -v refspp="$REF_SPP" \
 		-v maxspp="$MAX_SPP" -v cmd="${STUDY_CMD:-make tracer-study}" \
-		-f examples/qrt-trace/study.awk "$OUT/study/se.txt" "$rows" > "$DOCS/tracer-study.md.tmp"
+		-v seed="$SEED" -v plan_seeds="$PLAN_SEEDS" -v seed_techs="$SEED_TECHS" -v crepeat="$COST_REPEAT" \
+		-f examples/qrt-trace/study.awk "$OUT/study/se.txt" "$rows" "$OUT/study/cost.txt" \
+		> "$DOCS/tracer-study.md.tmp"
 	mv "$DOCS/tracer-study.md.tmp" "$DOCS/tracer-study.md"
 	echo "wrote $DOCS/tracer-study.md"
-	gnuplot -e "dir='$OUT/study/plot'; img='$DOCS/img'; scenes='$SCENES'; techs='$TECHS'; ptechs='$PLAN_TECHS'" \
+	rm -f "$DOCS/img/tracer-plan-time.png"
+	gnuplot -e "dir='$OUT/study/plot'; img='$DOCS/img'; scenes='$SCENES'; techs='$TECHS'; ptechs='$PLAN_TECHS'; stechs='$SEED_TECHS'; nseeds=$(echo $PLAN_SEEDS | wc -w)" \
 		examples/qrt-trace/study.gp
 	echo "wrote $DOCS/img/tracer-*.png"
 }

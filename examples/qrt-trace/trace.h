@@ -167,6 +167,7 @@ typedef struct trace_render {
 	/* outputs, width * height * 3 floats, row 0 at the top; se may be
 	 * NULL (the standard error of each pixel's mean, 0 when spp = 1) */
 	float *rgb, *se;
+	uint64_t draws;        /* out: sampler dimensions drawn in all */
 } trace_render;
 
 /* Renders; 0, or -1 with a one-line reason in err. Every random number

@@ -68,9 +68,10 @@ cmp -s "$T/all1.pfm" "$T/all3.pfm" || bad "-j 3 image differs from -j 1"
 # a reference: the rms line; against itself at the same seed, 0
 expect 0 2 all --size 12x9 --spp 4 --ref "$T/all1.pfm"
 grep -q '^rms: 0$' "$T/err" || bad "rms against itself: $(grep rms "$T/err")"
-expect 0 4 all --size 12x9 --spp 4 --ref "$T/all1.pfm" --stats --sampler halton
+expect 0 5 all --size 12x9 --spp 4 --ref "$T/all1.pfm" --stats --sampler halton
 grep -q '^time: all 12x9 spp 4 halton plan scene -j 1: cpu ' "$T/err" || bad "--stats: $(cat "$T/err")"
 grep -q '^se: ' "$T/err" || bad "--stats: no se line"
+grep -q '^draws: 14\.' "$T/err" || bad "--stats: draws: $(grep draws "$T/err")"
 grep -q '^rms: 0$' "$T/err" && bad "halton and sobol give the same image"
 expect 2 2 all --size 12x8 --spp 4 --ref "$T/all1.pfm"
 expect 2 2 all --size 12x9 --spp 4 --ref "$T/bad.scene"

@@ -331,6 +331,38 @@ static void test_furnace_roulette(void **state)
 	img_free(&im);
 }
 
+/* In a closed scene every path reaches every vertex: a render draws exactly
+ * the plan's dimensions for every sample, with --plan all too. */
+static void test_draws_match_plan(void **state)
+{
+	char text[600];
+	int all;
+	(void)state;
+	furnace(text, sizeof text, 0.5, 1.0, 2, -1);
+	for (all = 0; all < 2; all++) {
+		trace_scene sc;
+		trace_plan pl;
+		trace_render R;
+		char err[200];
+		float rgb[4 * 3];
+		parse_ok(&sc, text);
+		assert_int_equal(trace_plan_build(&pl, &sc, all), 0);
+		assert_int_equal(qrt_plan_dims(&pl.qp), all ? 17 : 6);
+		memset(&R, 0, sizeof R);
+		R.sc = &sc;
+		R.pl = &pl;
+		R.width = 2;
+		R.height = 2;
+		R.spp = 8;
+		R.threads = 2;
+		R.technique = qrt_technique_from_name("stratified");
+		R.rgb = rgb;
+		assert_int_equal(trace_render_run(&R, err, sizeof err), 0);
+		assert_true(R.draws == (uint64_t)qrt_plan_dims(&pl.qp) * 4 * 8);
+		trace_scene_free(&sc);
+	}
+}
+
 /* ---- threads ------------------------------------------------------------------- */
 
 static void test_threads_identical(void **state)
@@ -580,6 +612,7 @@ int main(void)
 		cmocka_unit_test(test_point_light_shadow),
 		cmocka_unit_test(test_furnace_exact),
 		cmocka_unit_test(test_furnace_roulette),
+		cmocka_unit_test(test_draws_match_plan),
 		cmocka_unit_test(test_threads_identical),
 		cmocka_unit_test(test_plan_all_padded_same_image),
 		cmocka_unit_test(test_parse_errors),
