@@ -115,14 +115,16 @@ QRT_API void qrt_fips_init(qrt_fips *f, unsigned flags);
 
 /**
  * Feeds n bytes; tests every block completed. Returns the OR of the failure
- * masks of the blocks completed by this call (0 when none failed).
+ * masks of the blocks completed by this call (0 when none failed). f must
+ * not be NULL; (NULL, 0) is an empty buffer (qrt/common.h).
  */
 QRT_API unsigned qrt_fips_update(qrt_fips *f, const void *data, size_t n);
 
 /**
  * Tests one block directly (continuous test against the previous word seen
  * by f) and counts it in f. Returns its failure mask. The block must not be
- * split: use this or qrt_fips_update() on one stream, not both.
+ * split: use this or qrt_fips_update() on one stream, not both. f and block
+ * must not be NULL (a value, not a status, is returned: qrt/common.h).
  */
 QRT_API unsigned qrt_fips_block(qrt_fips *f, const uint8_t *block);
 
@@ -177,7 +179,9 @@ QRT_API int qrt_ent_final(const qrt_ent *e, qrt_ent_result *r);
  * degrees of freedom, by the approximation ent uses (Hill and Pike, ACM
  * algorithm 299, with the normal tail of Adams, ACM algorithm 39): its
  * absolute error is about 1e-7, which is enough for ent's two printed
- * decimals of percent and reproduces them exactly.
+ * decimals of percent and reproduces them exactly. The value is in [0, 1]
+ * (the approximation's sum can pass 1 by about 2e-9, and is then 1);
+ * x <= 0 gives 1, x = infinity 0, a NaN x NaN.
  */
 QRT_API double qrt_chisq_upper_ent(double x, int df);
 
@@ -223,11 +227,12 @@ QRT_API size_t qrt_sp90b_scratch_size(int est, size_t n, unsigned bits);
 
 /**
  * Runs one estimator; *h gets the min-entropy per sample, in
- * [0, bits]. scratch must be aligned for uint64_t and at least
+ * [0, bits]. scratch must be aligned to 8 bytes (QRT_EINVAL otherwise) and
+ * at least
  * qrt_sp90b_scratch_size() bytes (it may be NULL when that is 0; MultiMMC
  * and LZ78Y accept less, see there).
  * Errors: QRT_EINVAL (bad est/bits, a sample >= 2^bits, a wide sample given
- * to a binary-only estimator), QRT_ENOSPC (scratch too small; checked
+ * to a binary-only estimator, misaligned scratch), QRT_ENOSPC (scratch too small; checked
  * first), QRT_ERANGE (the estimator is not defined on so few samples: fewer
  * than 2 samples; collision: fewer than 2 collisions; compression: fewer
  * than 6012 bits (1002 blocks of 6); t-tuple and LRS: no value occurs 35
@@ -328,7 +333,15 @@ QRT_API int qrt_iid_chisq_independence(const uint8_t *s, size_t n, unsigned bits
 /** Entries of the table qrt_iid_chisq_independence() needs (257 x 257). */
 #define QRT_IID_INDEP_TABLE (257 * 257)
 
-/** P(X > x) for chi-square with df degrees of freedom (regularized gamma, accurate to ~1e-14). */
+/**
+ * P(X > x) for chi-square with df degrees of freedom: the regularized upper
+ * incomplete gamma Q(df/2, x/2) by its series or continued fraction (with
+ * the prefactor in a form that does not cancel at large df), and Temme's
+ * uniform expansion for df > 2e8. Relative error below 1e-12 against SciPy's
+ * chi2.sf on the grid of tests/scipy/stats_vectors.py (df from 0.5 to 1e12,
+ * x from the smallest subnormal to infinity). x <= 0 gives 1, x = infinity 0;
+ * df <= 0, a NaN df or a NaN x give NaN.
+ */
 QRT_API double qrt_chisq_upper(double x, double df);
 
 #ifdef __cplusplus

@@ -10,18 +10,50 @@
 
 /* ---- bit tricks ------------------------------------------------------------ */
 
+#if defined(__has_builtin)
+#if __has_builtin(__builtin_bitreverse32)
+#define QRTI_HAVE_BITREVERSE32 1
+#endif
+#endif
+
 static inline uint32_t qrti_bitrev32(uint32_t x)
 {
+#ifdef QRTI_HAVE_BITREVERSE32
+	return __builtin_bitreverse32(x);
+#endif
 #if defined(__GNUC__) || defined(__clang__)
 	x = __builtin_bswap32(x);
 #else
 	x = (x >> 16) | (x << 16);
 	x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
+/* Halton internals, shared with the tests: the chunk shape of base b (B =
+ * b^k <= 4096 digits at a time, C chunks), the key of a sampler's digit
+ * permutations, and the permutation of digit position j. */
+void qrti_halton_shape(uint32_t b, uint32_t *B, unsigned *k, unsigned *C);
+uint64_t qrti_halton_key(const qrt_sampler *s);
+void qrti_halton_digit_perm(uint64_t key, uint32_t b, unsigned j, uint16_t *perm);
+
 #endif
 	x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
 	x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
 	x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
 	return x;
+}
+
+/* Reverses the bits of both 32-bit halves of x at once and swaps the halves:
+ * returns (rev(lo) << 32) | rev(hi), for half the cost of two qrti_bitrev32. */
+static inline uint64_t qrti_bitrev32x2(uint64_t x)
+{
+	x = ((x >> 1) & UINT64_C(0x5555555555555555)) | ((x & UINT64_C(0x5555555555555555)) << 1);
+	x = ((x >> 2) & UINT64_C(0x3333333333333333)) | ((x & UINT64_C(0x3333333333333333)) << 2);
+	x = ((x >> 4) & UINT64_C(0x0f0f0f0f0f0f0f0f)) | ((x & UINT64_C(0x0f0f0f0f0f0f0f0f)) << 4);
+#if defined(__GNUC__) || defined(__clang__)
+	return __builtin_bswap64(x);
+#else
+	x = ((x >> 8) & UINT64_C(0x00ff00ff00ff00ff)) | ((x & UINT64_C(0x00ff00ff00ff00ff)) << 8);
+	x = ((x >> 16) & UINT64_C(0x0000ffff0000ffff)) | ((x & UINT64_C(0x0000ffff0000ffff)) << 16);
+	return (x >> 32) | (x << 32);
+#endif
 }
 
 /* Bit t of x moves to bit 2t. */
@@ -71,6 +103,21 @@ static inline uint32_t qrti_owen32(uint32_t v, uint32_t seed)
 static inline uint32_t qrti_seed32(uint64_t k)
 {
 	return (uint32_t)(qrti_splitmix64_mix(k) >> 32);
+}
+
+/* Rev-domain Sobol' dimension 1: the Joe-Kuo dimension with polynomial
+ * x + 1 has the Pascal matrix mod 2 as generator, whose column j holds the
+ * bits t with t a submask of j (Lucas), so the reversed value's bit t is
+ * the parity of the set index bits j that are supermasks of t: a superset
+ * transform over the 5-bit bit positions, five shift-xor steps. */
+static inline uint32_t qrti_sobol1_rev(uint32_t s)
+{
+	s ^= (s >> 1) & 0x55555555u;
+	s ^= (s >> 2) & 0x33333333u;
+	s ^= (s >> 4) & 0x0f0f0f0fu;
+	s ^= (s >> 8) & 0x00ff00ffu;
+	s ^= (s >> 16) & 0x0000ffffu;
+	return s;
 }
 
 /* ---- exact integer helpers ------------------------------------------------------ */
@@ -124,8 +171,11 @@ static inline uint32_t qrti_stratum32(uint32_t j, uint64_t n, unsigned log2n, ui
  * A pseudo-random permutation of [0, n), n <= 2^32, chosen by key: a
  * bijective hash on the w = ceil(log2 n) low bits, walked until it falls
  * below n (it terminates because the hash permutes [0, 2^w) and x < n).
- * The rounds follow the shape of Kensler's permute() (Pixar TM 13-01):
- * add, multiply by odd, xor-shift, all masked to w bits.
+ * The rounds follow the shape of Kensler's permute() ("Correlated
+ * Multi-Jittered Sampling", Pixar TM 13-01, 2013), whose odd multipliers
+ * 0xe170893d, 0x0929eb3f and 0x6935fa69 they reuse: xor or add a key word,
+ * multiply by an odd number, xor-shift, all masked to w bits, each step a
+ * bijection of [0, 2^w).
  */
 static inline uint32_t qrti_permute32(uint32_t x, uint64_t n, unsigned w, uint64_t key)
 {
@@ -135,16 +185,23 @@ static inline uint32_t qrti_permute32(uint32_t x, uint64_t n, unsigned w, uint64
 	if (n <= 1)
 		return 0;
 	do {
-		x = (x ^ k0) & mask;
-		x = (x * 0xe170893du) & mask;
+		/* the low w bits of a sum or product depend only on the low w
+		 * bits of its inputs, so masking before each right shift is
+		 * enough */
+		x ^= k0;
+		x *= 0xe170893du;
+		x &= mask;
 		x ^= x >> s1;
-		x = (x + k1) & mask;
-		x = (x * (k1 | 1u)) & mask;
+		x += k1;
+		x *= k1 | 1u;
+		x &= mask;
 		x ^= x >> s2;
-		x = (x * 0x0929eb3fu) & mask;
+		x *= 0x0929eb3fu;
+		x &= mask;
 		x ^= x >> s1;
-		x = (x + (k0 >> 7)) & mask;
-		x = (x * 0x6935fa69u) & mask;
+		x += k0 >> 7;
+		x *= 0x6935fa69u;
+		x &= mask;
 		x ^= x >> s2;
 	} while ((uint64_t)x >= n);
 	return x;
@@ -160,5 +217,12 @@ struct qrti_tech {
 	void (*start)(const qrt_sampler *s, qrt_sample *st);
 	void (*get)(const qrt_sample *st, int e, uint32_t out[2]);
 };
+
+/* Halton internals, shared with the tests: the chunk shape of base b (B =
+ * b^k <= 4096 digits at a time, C chunks), the key of a sampler's digit
+ * permutations, and the permutation of digit position j. */
+void qrti_halton_shape(uint32_t b, uint32_t *B, unsigned *k, unsigned *C);
+uint64_t qrti_halton_key(const qrt_sampler *s);
+void qrti_halton_digit_perm(uint64_t key, uint32_t b, unsigned j, uint16_t *perm);
 
 #endif
