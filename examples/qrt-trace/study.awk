@@ -76,6 +76,7 @@ END {
 	# ---- RMS ratio to independent at 64 spp
 	print "## RMS error / independent sampling's, 64 spp, the scene's plan"
 	print ""
+	print "<!-- BEGIN ratio64 -->"
 	printf "| technique |"; for (i = 1; i <= nscene; i++) printf " %s |", scene[i]; print ""
 	printf "| --- |"; for (i = 1; i <= nscene; i++) printf " ---: |"; print ""
 	for (j = 1; j <= ntech; j++) {
@@ -94,6 +95,7 @@ END {
 	printf "| **best** |"
 	for (i = 1; i <= nscene; i++) printf " %s %.3f |", bestt[scene[i]], best[scene[i]]
 	print ""
+	print "<!-- END ratio64 -->"
 	print ""
 	printf "Independent sampling's RMS error at 64 spp:"
 	for (i = 1; i <= nscene; i++) printf " %s %s;", scene[i], fmt(rmsd[scene[i], "independent", "scene", 64])
@@ -103,6 +105,7 @@ END {
 	# ---- slopes
 	print "## Fitted slopes of log RMS on log spp (spp >= 4, points above the reference noise)"
 	print ""
+	print "<!-- BEGIN slopes -->"
 	printf "| technique |"; for (i = 1; i <= nscene; i++) printf " %s |", scene[i]; print ""
 	printf "| --- |"; for (i = 1; i <= nscene; i++) printf " ---: |"; print ""
 	lab = plotdir "/labels.gp"
@@ -122,6 +125,7 @@ END {
 	printf "| **steepest** |"
 	for (i = 1; i <= nscene; i++) printf " %s %.2f |", bslopet[scene[i]], bslope[scene[i]]
 	print ""
+	print "<!-- END slopes -->"
 	print ""
 
 	# ---- time
@@ -146,6 +150,7 @@ END {
 	print "single seed's RMS moves by several percent). The padded techniques give bit-identical"
 	print "images with both plans wherever the added effects are not used, so their ratio is 1."
 	print ""
+	print "<!-- BEGIN planrms -->"
 	printf "| technique |"; for (i = 1; i <= nscene; i++) printf " %s |", scene[i]; print ""
 	printf "| --- |"; for (i = 1; i <= nscene; i++) printf " ---: |"; print ""
 	total = same = worse = sig = 0
@@ -192,10 +197,12 @@ END {
 	printf "Over all %d (scene, technique, spp) comparisons the scene's plan has the same RMS as\n", total
 	printf "--plan all in %d, a lower one in %d and a higher one in %d", same, total - same - worse, worse
 	printf " (%d of them by more than 2 standard errors over the seeds)%s\n", sig, worse ? ":" wlist "." : "."
+	print "<!-- END planrms -->"
 	print ""
 	print "Cost at " cspp " spp: CPU time with --plan all / with the scene's plan (the least of " crepeat
 	print "runs of each, run in turn), and the sampler dimensions drawn per sample (scene -> all)."
 	print ""
+	print "<!-- BEGIN plancost -->"
 	printf "| technique |"; for (i = 1; i <= nscene; i++) printf " %s |", scene[i]; print ""
 	printf "| --- |"; for (i = 1; i <= nscene; i++) printf " ---: |"; print ""
 	ctotal = ccheap = 0; clist = ""
@@ -218,6 +225,7 @@ END {
 	print ""
 	printf "The scene's plan draws fewer dimensions per sample in %d of %d cases and takes less\n", cfewer, ctotal
 	printf "CPU time in %d of %d%s\n", ccheap, ctotal, ccheap < ctotal ? " (not in:" clist ")." : "."
+	print "<!-- END plancost -->"
 	print ""
 
 	# ---- full tables

@@ -172,6 +172,28 @@ report() {
 		> "$DOCS/tracer-study.md.tmp"
 	mv "$DOCS/tracer-study.md.tmp" "$DOCS/tracer-study.md"
 	echo "wrote $DOCS/tracer-study.md"
+	# the blocks between <!-- BEGIN name --> and <!-- END name --> in
+	# tracer.md are copies of the same blocks of tracer-study.md
+	if [ -f "$DOCS/tracer.md" ]; then
+		awk -v src="$DOCS/tracer-study.md" '
+			BEGIN {
+				while ((getline l < src) > 0) {
+					if (l ~ /^<!-- BEGIN [a-z0-9]+ -->$/) { name = l; sub(/^<!-- BEGIN /, "", name); sub(/ -->$/, "", name); blk[name] = ""; cur = name; continue }
+					if (l ~ /^<!-- END [a-z0-9]+ -->$/) { cur = ""; continue }
+					if (cur != "") blk[cur] = blk[cur] l "\n"
+				}
+			}
+			/^<!-- BEGIN [a-z0-9]+ -->$/ {
+				name = $0; sub(/^<!-- BEGIN /, "", name); sub(/ -->$/, "", name)
+				if (!(name in blk)) { print "tracer.md: no block " name " in " src > "/dev/stderr"; exit 1 }
+				print; printf "%s", blk[name]; skip = 1; next
+			}
+			/^<!-- END [a-z0-9]+ -->$/ { skip = 0 }
+			!skip { print }
+		' "$DOCS/tracer.md" > "$DOCS/tracer.md.tmp"
+		mv "$DOCS/tracer.md.tmp" "$DOCS/tracer.md"
+		echo "updated the study tables in $DOCS/tracer.md"
+	fi
 	rm -f "$DOCS/img/tracer-plan-time.png"
 	gnuplot -e "dir='$OUT/study/plot'; img='$DOCS/img'; scenes='$SCENES'; techs='$TECHS'; ptechs='$PLAN_TECHS'; stechs='$SEED_TECHS'; nseeds=$(echo $PLAN_SEEDS | wc -w)" \
 		examples/qrt-trace/study.gp
