@@ -60,7 +60,7 @@ CHECK_EXTRA += check-trace
 #                       technique and scene, then tables and plots into docs/
 #   make tracer-report  only the tables and plots, from the last sweep
 # The defaults took about 15 minutes of CPU here (8 of them the references,
-# run on TRACER_JOBS threads); 50 minutes of wall time on 2 shared cores.
+# run on TRACER_JOBS threads); 40 minutes of wall time on 2 shared cores.
 TRACER_SIZE ?= 64x64
 TRACER_REF_SPP ?= 65536
 TRACER_MAX_SPP ?= 1024
