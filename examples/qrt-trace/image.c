@@ -16,18 +16,32 @@
 
 #include "image.h"
 
-/* Closes f and reports any write error that stdio kept buffered. */
-static int finish(FILE *f, const char *path, char *err, size_t errlen)
+/* The one message of every output error, in the form of the other tools
+ * (examples/common/tool.h): "PATH: write error: REASON". */
+static int write_error(char *err, size_t errlen, const char *path, const char *reason)
 {
-	int bad = ferror(f) != 0, e = errno;
+	snprintf(err, errlen, "%s: write error: %s", path, reason);
+	return -1;
+}
+
+/* Closes f and reports any write error, with e the errno of the first
+ * write the caller saw fail (0: none; stdio forgets it), or what the
+ * final flush and close say. */
+static int finish(FILE *f, const char *path, int e, char *err, size_t errlen)
+{
+	int bad = e != 0 || ferror(f) != 0;
+	if (fflush(f) != 0) {
+		bad = 1;
+		if (!e)
+			e = errno;
+	}
 	if (fclose(f) != 0) {
 		bad = 1;
-		e = errno;
+		if (!e)
+			e = errno;
 	}
-	if (bad) {
-		snprintf(err, errlen, "cannot write %s: %s", path, strerror(e ? e : EIO));
-		return -1;
-	}
+	if (bad)
+		return write_error(err, errlen, path, strerror(e ? e : EIO));
 	return 0;
 }
 
@@ -56,27 +70,25 @@ int trace_write_pfm(const char *path, const float *rgb, int w, int h, char *err,
 {
 	FILE *f = fopen(path, "wb");
 	unsigned char *row;
-	int y, x;
-	if (!f) {
-		snprintf(err, errlen, "cannot open %s: %s", path, strerror(errno));
-		return -1;
-	}
+	int y, x, e = 0;
+	if (!f)
+		return write_error(err, errlen, path, strerror(errno));
 	row = malloc((size_t)w * 12);
 	if (!row) {
 		fclose(f);
-		snprintf(err, errlen, "cannot write %s: out of memory", path);
-		return -1;
+		return write_error(err, errlen, path, "out of memory");
 	}
 	/* scale -1: little-endian samples; rows from the bottom up */
-	fprintf(f, "PF\n%d %d\n-1.0\n", w, h);
-	for (y = h - 1; y >= 0; y--) {
+	if (fprintf(f, "PF\n%d %d\n-1.0\n", w, h) < 0)
+		e = errno ? errno : EIO;
+	for (y = h - 1; y >= 0 && !e; y--) {
 		for (x = 0; x < w * 3; x++)
 			put_le32(row + 4 * x, rgb[(size_t)y * (size_t)w * 3 + (size_t)x]);
 		if (fwrite(row, 12, (size_t)w, f) != (size_t)w)
-			break;
+			e = errno ? errno : EIO;
 	}
 	free(row);
-	return finish(f, path, err, errlen);
+	return finish(f, path, e, err, errlen);
 }
 
 int trace_read_pfm(const char *path, float **rgb, int *w, int *h, char *err, size_t errlen)
@@ -132,10 +144,19 @@ int trace_write_png(const char *path, const float *rgb, int w, int h, char *err,
 	(void)rgb;
 	(void)w;
 	(void)h;
-	snprintf(err, errlen, "cannot write %s: this build has no libpng (write a .pfm)", path);
-	return -1;
+	return write_error(err, errlen, path, "this build has no libpng (write a .pfm)");
+}
+
+int trace_png_available(void)
+{
+	return 0;
 }
 #else
+int trace_png_available(void)
+{
+	return 1;
+}
+
 /* The sRGB transfer function (IEC 61966-2-1), clamped to [0, 1]. */
 static unsigned char to_srgb8(float v)
 {
@@ -174,22 +195,19 @@ int trace_write_png(const char *path, const float *rgb, int w, int h, char *err,
 	png_infop info = NULL;
 	struct png_err pe;
 	int y, x;
-	if (!f) {
-		snprintf(err, errlen, "cannot open %s: %s", path, strerror(errno));
-		return -1;
-	}
+	if (!f)
+		return write_error(err, errlen, path, strerror(errno));
 	pe.msg[0] = 0;
 	png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &pe, on_png_error, on_png_warning);
 	if (png)
 		info = png_create_info_struct(png);
 	row = malloc((size_t)w * 3);
 	if (!png || !info || !row) {
-		snprintf(err, errlen, "cannot write %s: out of memory", path);
+		write_error(err, errlen, path, "out of memory");
 		goto fail;
 	}
 	if (setjmp(pe.jb)) {
-		snprintf(err, errlen, "cannot write %s: %s", path,
-			 ferror(f) ? strerror(errno ? errno : EIO) : pe.msg);
+		write_error(err, errlen, path, ferror(f) ? strerror(errno ? errno : EIO) : pe.msg);
 		goto fail;
 	}
 	png_init_io(png, f);
@@ -205,7 +223,7 @@ int trace_write_png(const char *path, const float *rgb, int w, int h, char *err,
 	png_write_end(png, info);
 	png_destroy_write_struct(&png, &info);
 	free(row);
-	return finish(f, path, err, errlen);
+	return finish(f, path, 0, err, errlen);
 fail:
 	png_destroy_write_struct(png ? &png : NULL, info ? &info : NULL);
 	free(row);

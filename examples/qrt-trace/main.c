@@ -11,8 +11,10 @@
  * file. On stderr: the plan ("plan: pixel:2 ..."), a progress bar when
  * stderr is a terminal; with --stats "time: ...", "draws: ..." and "se: ..." lines, with
  * --ref an "rms: ..." line.
- * Exit 0; 1 when rendering or writing fails; 2 for bad arguments or a bad
- * scene (one line on stderr). See docs/tracer.md.
+ * Exit 0; 1 when rendering or writing fails (stdout through the exit-time
+ * check of examples/common/tool.h, files as "PATH: write error: REASON");
+ * 2 for bad arguments or a bad scene (one line on stderr). Numbers are
+ * decimal digits only (tool_parse_u64). See docs/tracer.md.
  */
 #include <errno.h>
 #include <math.h>
@@ -22,6 +24,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "common/tool.h"
 #include "image.h"
 #include "trace.h"
 
@@ -36,21 +39,27 @@ static int usage_error(const char *fmt, const char *a, const char *b)
 	return EXIT_BAD;
 }
 
-static void help(FILE *f)
+/* stdout is checked at exit (tool_begin): a failed write there is one
+ * line and exit 1, so help and --list only stop at the first failure. */
+static int help(FILE *f)
 {
 	size_t i;
-	fprintf(f,
+	if (fprintf(f,
 		"usage: qrt-trace SCENE [--size WxH] [--spp N] [--sampler TECHNIQUE]\n"
 		"                 [--plan scene|all] [-j N] [-o FILE.png|FILE.pfm] [--seed S]\n"
 		"                 [--ref REF.pfm] [--se FILE.pfm] [--stats]\n"
 		"       qrt-trace --list | --help\n\n"
-		"SCENE: a built-in scene or a scene file (docs/tracer.md). Built-in:");
+		"SCENE: a built-in scene or a scene file (docs/tracer.md). Built-in:") < 0)
+		return tool_stdout_failed();
 	for (i = 0; i < trace_nbuiltins; i++)
-		fprintf(f, " %s", trace_builtins[i].name);
-	fprintf(f, "\nTECHNIQUE:");
+		if (fprintf(f, " %s", trace_builtins[i].name) < 0)
+			return tool_stdout_failed();
+	if (fprintf(f, "\nTECHNIQUE:") < 0)
+		return tool_stdout_failed();
 	for (i = 0; i < QRT_TECH_COUNT; i++)
-		fprintf(f, " %s", qrt_technique_name((int)i));
-	fprintf(f, "\n\n"
+		if (fprintf(f, " %s", qrt_technique_name((int)i)) < 0)
+			return tool_stdout_failed();
+	if (fprintf(f, "\n\n"
 		   "  --size WxH     image size (default: the scene's 'size', else 128x128)\n"
 		   "  --spp N        samples per pixel (default 16)\n"
 		   "  --sampler T    sampling technique (default sobol)\n"
@@ -64,18 +73,34 @@ static void help(FILE *f)
 		   "  --se FILE.pfm  write each pixel's standard error (needs spp >= 2)\n"
 		   "  --stats        print the render time (\"time: ...\"), the sampler dimensions\n"
 		   "                 drawn per sample (\"draws: ...\") and the RMS standard\n"
-		   "                 error of the pixels (\"se: ...\")\n");
+		   "                 error of the pixels (\"se: ...\")\n\n"
+		   "Numbers (W, H, N, S) are decimal digits only: no sign, no blanks, no 0x;\n"
+		   "a leading 0 is not octal (010 is ten).\n") < 0)
+		return tool_stdout_failed();
+	return 0;
 }
 
+static int list(void)
+{
+	size_t k;
+	if (printf("scenes:") < 0)
+		return tool_stdout_failed();
+	for (k = 0; k < trace_nbuiltins; k++)
+		if (printf(" %s", trace_builtins[k].name) < 0)
+			return tool_stdout_failed();
+	if (printf("\ntechniques:") < 0)
+		return tool_stdout_failed();
+	for (k = 0; k < QRT_TECH_COUNT; k++)
+		if (printf(" %s", qrt_technique_name((int)k)) < 0)
+			return tool_stdout_failed();
+	return printf("\n") < 0 ? tool_stdout_failed() : 0;
+}
+
+/* A whole number in 0..max, decimal digits only (examples/common/tool.h). */
 static int parse_uint(const char *s, unsigned long long max, unsigned long long *out)
 {
-	char *end;
-	unsigned long long v;
-	if (!s || !*s || *s == '-' || *s == '+' || *s == ' ')
-		return -1;
-	errno = 0;
-	v = strtoull(s, &end, 10);
-	if (errno || *end || end == s || v > max)
+	uint64_t v;
+	if (tool_parse_u64(s, TOOL_DEC, &v) || v > max)
 		return -1;
 	*out = v;
 	return 0;
@@ -172,24 +197,14 @@ int main(int argc, char **argv)
 	float *refimg = NULL;
 	double t0, t1, c0, c1;
 
+	tool_begin("qrt-trace");
 	for (i = 1; i < argc; i++) {
 		const char *a = argv[i], *v;
 		int missing = 0;
-		if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-			help(stdout);
-			return 0;
-		}
-		if (!strcmp(a, "--list")) {
-			size_t k;
-			printf("scenes:");
-			for (k = 0; k < trace_nbuiltins; k++)
-				printf(" %s", trace_builtins[k].name);
-			printf("\ntechniques:");
-			for (k = 0; k < QRT_TECH_COUNT; k++)
-				printf(" %s", qrt_technique_name((int)k));
-			printf("\n");
-			return fflush(stdout) == 0 && !ferror(stdout) ? 0 : 1;
-		}
+		if (!strcmp(a, "--help") || !strcmp(a, "-h"))
+			return help(stdout);
+		if (!strcmp(a, "--list"))
+			return list();
 		if (!strcmp(a, "--stats")) {
 			stats = 1;
 		} else if ((v = optval(argc, argv, &i, "--size", &missing))) {
@@ -201,8 +216,8 @@ int main(int argc, char **argv)
 			wb[x - v] = 0;
 			if (parse_uint(wb, TRACE_MAX_SIZE, &w) || parse_uint(x + 1, TRACE_MAX_SIZE, &h) ||
 			    w == 0 || h == 0 || w * h > (unsigned long long)TRACE_MAX_PIXELS)
-				return usage_error("--size '%s': want WIDTHxHEIGHT, each 1..16384, "
-						   "at most 2^26 pixels%s", v, "");
+				return usage_error("--size '%s': want WIDTHxHEIGHT in decimal digits, "
+						   "each 1..16384, at most 2^26 pixels%s", v, "");
 		} else if ((v = optval(argc, argv, &i, "--spp", &missing))) {
 			if (parse_uint(v, 1u << 24, &spp) || spp == 0)
 				return usage_error("--spp '%s': want 1..16777216%s", v, "");
@@ -221,10 +236,15 @@ int main(int argc, char **argv)
 		} else if ((v = optval(argc, argv, &i, "-o", &missing))) {
 			if (!*v)
 				return usage_error("-o needs a file name%s%s", "", "");
+			/* before the render, not after it */
+			if (!ends_with(v, ".pfm") && !trace_png_available())
+				return usage_error("-o '%s': this build has no libpng; write a "
+						   ".pfm%s", v, "");
 			out = v;
 		} else if ((v = optval(argc, argv, &i, "--seed", &missing))) {
 			if (parse_uint(v, ~0ULL, &seed))
-				return usage_error("--seed '%s': want a whole number%s", v, "");
+				return usage_error("--seed '%s': want a whole number, decimal digits "
+						   "only%s", v, "");
 		} else if ((v = optval(argc, argv, &i, "--ref", &missing))) {
 			ref = v;
 		} else if ((v = optval(argc, argv, &i, "--se", &missing))) {

@@ -37,6 +37,30 @@ expect 2 1 soft --plan some
 expect 2 1 soft -j 0
 expect 2 1 soft -j 257
 expect 2 1 soft --seed -1
+# numbers are decimal digits only (issue #13): no sign, no leading blank,
+# no hex; a leading 0 is decimal, and overflow is an error
+for v in +4 ' 4' "$(printf '\t4')" 4x 0x4 4.0 '' 99999999999999999999; do
+	expect 2 1 soft --spp "$v"
+	expect 2 1 soft -j "$v"
+done
+expect 2 1 soft --seed "$(printf '\t-1')"
+expect 2 1 soft --seed ' 1'
+expect 2 1 soft --seed +1
+expect 2 1 soft --seed 0x10
+expect 2 1 soft --seed 18446744073709551616
+expect 2 1 soft --size ' 8x8'
+expect 2 1 soft --size '8x 8'
+expect 2 1 soft --size '+8x8'
+expect 2 1 soft --size '8x+8'
+expect 2 1 soft --size '0x8x8'
+grep -q "^qrt-trace: --size '0x8x8': want WIDTHxHEIGHT in decimal digits" "$T/err" ||
+	bad "--size 0x8x8: $(cat "$T/err")"
+# 010 is ten, and 2^64 - 1 is a seed: the same image as the plain spellings
+expect 0 1 soft --size 6x4 --spp 010 --seed 018446744073709551615 -o "$T/oct.pfm"
+expect 0 1 soft --size 6x4 --spp 10 --seed 18446744073709551615 -o "$T/dec.pfm"
+cmp -s "$T/oct.pfm" "$T/dec.pfm" || bad "--spp 010 / a leading 0 in --seed changed the image"
+expect 0 1 soft --size 6x4 --spp 8 -o "$T/spp8.pfm"
+cmp -s "$T/oct.pfm" "$T/spp8.pfm" && bad "--spp 010 renders like --spp 8 (octal)"
 expect 2 1 soft aa
 expect 2 1 soft --se x.png
 expect 2 1 soft --spp 1 --se "$T/se.pfm"
@@ -78,17 +102,36 @@ expect 2 2 all --size 12x9 --spp 4 --ref "$T/bad.scene"
 head -c 100 "$T/all1.pfm" > "$T/short.pfm"
 expect 2 2 all --size 12x9 --spp 4 --ref "$T/short.pfm"
 
-# write errors: the plan, then one line, exit 1 (a name ending in .pfm
-# picks PFM, so /dev/full is reached through a link)
+# write errors: the plan, then one line naming the file and the errno,
+# exit 1 (a name ending in .pfm picks PFM, so /dev/full is reached through
+# a link)
 if [ -w /dev/full ]; then
 	ln -s /dev/full "$T/full.pfm"
 	expect 1 2 soft --size 8x8 --spp 2 -o /dev/full
-	grep -q '^qrt-trace: cannot write /dev/full: ' "$T/err" || bad "PNG to /dev/full: $(cat "$T/err")"
+	grep -q '^qrt-trace: /dev/full: write error: No space left on device$' "$T/err" ||
+		bad "PNG to /dev/full: $(cat "$T/err")"
 	expect 1 2 soft --size 8x8 --spp 2 -o "$T/full.pfm"
-	grep -q "^qrt-trace: cannot write $T/full.pfm: " "$T/err" || bad "PFM to /dev/full: $(cat "$T/err")"
+	grep -q "^qrt-trace: $T/full.pfm: write error: No space left on device\$" "$T/err" ||
+		bad "PFM to /dev/full: $(cat "$T/err")"
 	expect 1 2 soft --size 8x8 --spp 2 --se "$T/full.pfm"
+	grep -q "^qrt-trace: $T/full.pfm: write error: No space left on device\$" "$T/err" ||
+		bad "--se to /dev/full: $(cat "$T/err")"
+	# stdout through the shared exit-time check: one line, exit 1
+	for a in --list --help; do
+		$TRACE $a > /dev/full 2> "$T/err"
+		rc=$?
+		[ "$rc" = 1 ] || bad "qrt-trace $a > /dev/full: exit $rc, want 1"
+		[ "$(wc -l < "$T/err")" = 1 ] &&
+			grep -q '^qrt-trace: standard output: write error: No space left on device$' "$T/err" ||
+			bad "qrt-trace $a > /dev/full: $(cat "$T/err")"
+	done
 fi
 expect 1 2 soft --size 8x8 --spp 2 -o "$T/no/such/dir.png"
+grep -q "^qrt-trace: $T/no/such/dir.png: write error: No such file or directory\$" "$T/err" ||
+	bad "-o into a missing directory: $(cat "$T/err")"
+expect 1 2 soft --size 8x8 --spp 2 -o "$T"
+grep -q "^qrt-trace: $T: write error: Is a directory\$" "$T/err" ||
+	bad "-o a directory: $(cat "$T/err")"
 
 [ $fail -eq 0 ] && echo "qrt-trace CLI: all checks passed"
 exit $fail
