@@ -5,6 +5,7 @@
  * needed; NULL optional outputs are "not wanted"), and (NULL, 0) is an empty
  * buffer where a function takes a pointer and a length. Each call here has
  * every other argument valid, so the NULL is what is refused. */
+#include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -155,6 +156,99 @@ static void sampling_null(void **state)
 	(void)pts;
 	(void)u;
 	(void)i64;
+}
+
+/* qrt/sampler.h: the plan, the techniques and the sampler. A refused call
+ * writes nothing: each output starts as a sentinel and is checked after. */
+static void sampler_null(void **state)
+{
+	qrt_plan p, q;
+	qrt_sampler s, s2;
+	qrt_sampler_params sp;
+	qrt_sample st, st0;
+	size_t at = 77, bytes = 77;
+	uint32_t u[2] = { 5, 6 };
+	double d[2] = { 0.5, 0.25 };
+	char buf[QRT_PLAN_TEXT_MAX];
+	void *scr;
+	(void)state;
+	assert_int_equal(qrt_plan_init(NULL), QRT_EINVAL);
+	assert_int_equal(qrt_plan_init(&p), 0);
+	assert_int_equal(qrt_plan_add(NULL, "pixel", 2), QRT_EINVAL);
+	assert_int_equal(qrt_plan_add(&p, NULL, 2), QRT_EINVAL);
+	assert_int_equal(qrt_plan_count(&p), 0);
+	assert_int_equal(qrt_plan_add(&p, "pixel", 2), 0);
+	assert_int_equal(qrt_plan_add(&p, "time", 1), 1);
+	/* parse: NULL p or text is refused before *p or *err_at is touched;
+	 * err_at is an optional output */
+	q = p;
+	assert_int_equal(qrt_plan_parse(NULL, "pixel", &at), QRT_EINVAL);
+	assert_int_equal(at, 77);
+	assert_int_equal(qrt_plan_parse(&q, NULL, &at), QRT_EINVAL);
+	assert_int_equal(at, 77);
+	assert_memory_equal(&q, &p, sizeof p);
+	assert_int_equal(qrt_plan_parse(&q, "pixel lens", NULL), 0);
+	assert_int_equal(qrt_plan_count(&q), 2);
+	assert_int_equal(qrt_plan_parse(&q, "pixel lens:7", NULL), QRT_EINVAL);
+	/* format: NULL p or buf refused; (NULL, 0) and (buf, 0) are buffers
+	 * too small for even "" */
+	memset(buf, 'x', sizeof buf);
+	assert_int_equal(qrt_plan_format(NULL, buf, sizeof buf), QRT_EINVAL);
+	assert_int_equal(qrt_plan_format(&p, NULL, sizeof buf), QRT_EINVAL);
+	assert_int_equal(qrt_plan_format(&p, NULL, 0), QRT_ENOSPC);
+	assert_int_equal(qrt_plan_format(&p, buf, 0), QRT_ENOSPC);
+	assert_int_equal(buf[0], 'x');
+	assert_int_equal(qrt_plan_format(&p, buf, sizeof buf), 14);
+	assert_string_equal(buf, "pixel:2 time:1");
+	assert_int_equal(qrt_plan_find(NULL, "pixel"), QRT_EINVAL);
+	assert_int_equal(qrt_plan_find(&p, NULL), QRT_EINVAL);
+	assert_int_equal(qrt_plan_at(NULL, 0), QRT_EINVAL);
+	assert_int_equal(qrt_plan_size(NULL, 0), QRT_EINVAL);
+	assert_int_equal(qrt_plan_dim(NULL, 0), QRT_EINVAL);
+	/* value-returning, documented for NULL */
+	assert_int_equal(qrt_plan_count(NULL), 0);
+	assert_int_equal(qrt_plan_dims(NULL), 0);
+	assert_null(qrt_plan_name(NULL, 0));
+	assert_int_equal(qrt_technique_from_name(NULL), QRT_EINVAL);
+
+	memset(&sp, 0, sizeof sp);
+	sp.technique = QRT_TECH_HALTON; /* one that needs scratch */
+	sp.spp = 16;
+	sp.seed = 1;
+	assert_int_equal(qrt_sampler_scratch_size(NULL, &sp, &bytes), QRT_EINVAL);
+	assert_int_equal(bytes, 77);
+	assert_int_equal(qrt_sampler_scratch_size(&p, NULL, &bytes), QRT_EINVAL);
+	assert_int_equal(bytes, 77);
+	assert_int_equal(qrt_sampler_scratch_size(&p, &sp, NULL), QRT_EINVAL);
+	assert_int_equal(qrt_sampler_scratch_size(&p, &sp, &bytes), 0);
+	assert_true(bytes > 0);
+	scr = malloc(bytes);
+	assert_non_null(scr);
+	memset(&s2, 0xa5, sizeof s2);
+	s = s2;
+	assert_int_equal(qrt_sampler_init(NULL, &p, &sp, scr, bytes), QRT_EINVAL);
+	assert_int_equal(qrt_sampler_init(&s, NULL, &sp, scr, bytes), QRT_EINVAL);
+	assert_int_equal(qrt_sampler_init(&s, &p, NULL, scr, bytes), QRT_EINVAL);
+	assert_memory_equal(&s, &s2, sizeof s);
+	assert_int_equal(qrt_sampler_init(&s, &p, &sp, NULL, 0), QRT_ENOSPC); /* no scratch */
+	assert_int_equal(qrt_sampler_init(&s, &p, &sp, scr, bytes), 0);
+	assert_null(qrt_sampler_plan(NULL));
+	memset(&st0, 0x5a, sizeof st0);
+	st = st0;
+	assert_int_equal(qrt_sampler_start(NULL, &st, 0, 0, 0), QRT_EINVAL);
+	assert_memory_equal(&st, &st0, sizeof st);
+	assert_int_equal(qrt_sampler_start(&s, NULL, 0, 0, 0), QRT_EINVAL);
+	assert_int_equal(qrt_sampler_start(&s, &st, 0, 0, 0), 0);
+	assert_int_equal(qrt_sampler_get_u32(NULL, 0, u), QRT_EINVAL);
+	assert_int_equal(qrt_sampler_get_u32(&st, 0, NULL), QRT_EINVAL);
+	assert_true(u[0] == 5 && u[1] == 6);
+	assert_int_equal(qrt_sampler_get2d(NULL, 0, d), QRT_EINVAL);
+	assert_true(d[0] == 0.5 && d[1] == 0.25);
+	assert_int_equal(qrt_sampler_get2d(&st, 0, NULL), QRT_EINVAL);
+	assert_true(isnan(qrt_sampler_get1d(NULL, 1)));
+	assert_int_equal(qrt_sampler_get2d(&st, 0, d), 0);
+	assert_true(d[0] >= 0 && d[0] < 1 && d[1] >= 0 && d[1] < 1);
+	free(scr);
 }
 
 static double no_clock(void *ctx)
@@ -319,6 +413,7 @@ int main(void)
 		cmocka_unit_test(rng_null),
 		cmocka_unit_test(stats_null),
 		cmocka_unit_test(sampling_null),
+		cmocka_unit_test(sampler_null),
 		cmocka_unit_test(discrepancy_null),
 		cmocka_unit_test(entropy_null),
 		cmocka_unit_test(scratch_any_alignment),

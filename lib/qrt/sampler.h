@@ -132,7 +132,7 @@ QRT_API int qrt_plan_add(qrt_plan *p, const char *name, unsigned size);
  * NAME:SIZE, or NAME alone for a known name (its size implied). The result
  * replaces *p. The empty string is the empty plan. On error *p is the
  * empty plan and *err_at (when not NULL) gets the byte offset in text of
- * the effect that failed.
+ * the effect that failed; for p or text NULL nothing is written.
  * \returns 0 or the first qrt_plan_add() error; QRT_EINVAL also for a
  *          malformed SIZE or text = NULL
  */
@@ -143,7 +143,9 @@ QRT_API int qrt_plan_parse(qrt_plan *p, const char *text, size_t *err_at);
  * no trailing space, NUL-terminated; the empty plan is ""), which
  * qrt_plan_parse() reads back to an equal plan. Returns the length written
  * (without the NUL), or QRT_ENOSPC when size bytes are too few (buf then
- * holds ""), QRT_EINVAL for NULL arguments. QRT_PLAN_TEXT_MAX always fits.
+ * holds ""; size 0, buf NULL or not, has no room for the NUL and is
+ * written nothing), QRT_EINVAL for p NULL or buf NULL with size > 0.
+ * QRT_PLAN_TEXT_MAX always fits.
  */
 QRT_API int qrt_plan_format(const qrt_plan *p, char *buf, size_t size);
 
@@ -355,7 +357,8 @@ QRT_API double qrt_sampler_get1d(const qrt_sample *st, int effect);
 /**
  * A 2D effect's values in [0, 1)^2, out[k] = u_k / 2^32 exactly.
  * \returns 0
- * \returns QRT_EINVAL  not a 2D effect of the plan (out gets NaN, NaN)
+ * \returns QRT_EINVAL  st or out NULL (nothing written); not a 2D effect of
+ *                      the plan, or a zeroed state (out gets NaN, NaN)
  */
 QRT_API int qrt_sampler_get2d(const qrt_sample *st, int effect, double out[2]);
 

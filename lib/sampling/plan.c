@@ -197,13 +197,11 @@ static int is_blank(char c)
 int qrt_plan_parse(qrt_plan *p, const char *text, size_t *err_at)
 {
 	size_t i = 0;
-	if (!p)
-		return QRT_EINVAL;
+	if (!p || !text)
+		return QRT_EINVAL; /* writing nothing (qrt/common.h) */
 	qrt_plan_init(p);
 	if (err_at)
 		*err_at = 0;
-	if (!text)
-		return QRT_EINVAL;
 	for (;;) {
 		size_t start, nlen;
 		unsigned size = 0;
@@ -244,8 +242,10 @@ int qrt_plan_format(const qrt_plan *p, char *buf, size_t size)
 {
 	size_t n = 0;
 	unsigned r;
-	if (!p || !buf || size == 0)
+	if (!p || (!buf && size > 0))
 		return QRT_EINVAL;
+	if (size == 0)
+		return QRT_ENOSPC; /* (NULL, 0) too: no room for even "" */
 	for (r = 0; r < p->count; r++) {
 		const struct qrt_plan_effect *e = &p->effect[p->order[r]];
 		size_t len = name_len(e->name, QRT_EFFECT_NAME_MAX), k;

@@ -208,8 +208,8 @@ int qrt_sampler_scratch_size(const qrt_plan *plan, const qrt_sampler_params *p,
 {
 	qrt_sampler s;
 	int rc;
-	if (!bytes)
-		return QRT_EINVAL;
+	if (!plan || !p || !bytes)
+		return QRT_EINVAL; /* writing nothing (qrt/common.h) */
 	*bytes = 0;
 	if ((rc = setup(&s, plan, p)) != 0)
 		return rc;
@@ -466,8 +466,8 @@ double qrt_sampler_get1d(const qrt_sample *st, int e)
 int qrt_sampler_get2d(const qrt_sample *st, int e, double out[2])
 {
 	uint32_t u[2];
-	if (!out)
-		return QRT_EINVAL;
+	if (!st || !out)
+		return QRT_EINVAL; /* writing nothing (qrt/common.h) */
 	if (effect_size(st, e) != 2) {
 		out[0] = out[1] = 0.0 / 0.0;
 		return QRT_EINVAL;
