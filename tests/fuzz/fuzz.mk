@@ -9,8 +9,8 @@
 # Each harness reads its committed seeds, tests/fuzz/corpus/NAME/, and
 # writes what it finds to $(FUZZ_B)/corpus/NAME/ (out of git; copy what is
 # worth keeping back by hand). A harness that needs sources
-# beyond lib/ lists them in FUZZ_EXTRA_NAME (see fuzz_points below): the
-# tracer's scene parser gets tests/fuzz/fuzz_scene.c and one such line.
+# beyond lib/ lists them in FUZZ_EXTRA_NAME (see fuzz_points below), and
+# libraries in FUZZ_LIBS_NAME.
 DEB_PACKAGES += clang libclang-rt-14-dev
 
 FUZZ_CC      ?= clang
@@ -27,6 +27,9 @@ FUZZ_RUN   := $(if $(FUZZ_ONLY),$(FUZZ_ONLY),$(FUZZ_NAMES))
 FUZZ_LIB_OBJS := $(patsubst %.c,$(FUZZ_B)/obj/%.o,$(LIB_SRCS))
 
 FUZZ_EXTRA_points := examples/qrt/points_in.c
+# the scene parser, and what an accepted scene is rendered with
+FUZZ_EXTRA_scene := $(addprefix examples/qrt-trace/,scene.c plan.c render.c geom.c thread.c)
+FUZZ_LIBS_scene := -pthread
 
 $(FUZZ_B)/obj/%.o: %.c
 	@mkdir -p $(@D)
@@ -38,7 +41,7 @@ $(FUZZ_B)/libqrt-fuzz.a: $(FUZZ_LIB_OBJS)
 
 define fuzz_rule
 $(FUZZ_B)/fuzz_$(1): tests/fuzz/fuzz_$(1).c $(patsubst %.c,$(FUZZ_B)/obj/%.o,$(FUZZ_EXTRA_$(1))) $(FUZZ_B)/libqrt-fuzz.a
-	$$(FUZZ_CC) $$(FUZZ_CFLAGS) -D_POSIX_C_SOURCE=200809L -fsanitize=fuzzer -o $$@ $$(filter %.c %.o,$$^) $(FUZZ_B)/libqrt-fuzz.a -lm
+	$$(FUZZ_CC) $$(FUZZ_CFLAGS) -D_POSIX_C_SOURCE=200809L -fsanitize=fuzzer -o $$@ $$(filter %.c %.o,$$^) $(FUZZ_B)/libqrt-fuzz.a $(FUZZ_LIBS_$(1)) -lm
 endef
 $(foreach f,$(FUZZ_NAMES),$(eval $(call fuzz_rule,$(f))))
 
