@@ -5,8 +5,6 @@
 # byte for byte (PFM: Debian has no libpng for mingw), on one thread and on
 # two (Windows threads), print the same plan, refuse a PNG name (exit 2,
 # one line, before rendering) and a bad number (exit 2).
-# WORKDIR must be relative (Wine maps the current directory, not every
-# absolute Unix path).
 set -u
 run=$1 exe=$2 host=$3 dir=$4
 fail=0
