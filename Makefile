@@ -95,7 +95,9 @@ PIC_OBJS := $(patsubst %.c,$(B)/pic/%.o,$(LIB_SRCS) $(PLATFORM_SRCS))
 TOOLS := $(filter-out common $(NOT_TOOLS),$(notdir $(patsubst %/,%,$(sort $(dir $(wildcard examples/*/*.c))))))
 TOOL_COMMON_OBJS := $(patsubst %.c,$(B)/tobj/%.o,$(wildcard examples/common/*.c))
 TOOL_BINS := $(addprefix $(B)/,$(addsuffix $(EXE),$(TOOLS)))
-# Installed tools (the others are experiments run from the tree).
+# Installed tools (the others are experiments run from the tree; so is
+# qrt-trace, the sampler's demonstration renderer, which would also bring
+# libpng along as a run-time dependency).
 INSTALL_TOOLS := qrt $(filter qrt-selftest,$(TOOLS))
 
 TEST_SRCS := $(sort $(wildcard tests/test_*.c))
@@ -106,7 +108,9 @@ TEST_LIBS := -lcmocka
 BENCH_SRCS := $(sort $(wildcard tests/bench/bench_*.c))
 BENCH_BINS := $(patsubst tests/bench/%.c,$(B)/bench/%$(EXE),$(BENCH_SRCS))
 
-MANPAGES := $(sort $(wildcard docs/man/*.1))
+# A command's page is installed with the command (docs/man/qrt-trace.1 is
+# read in the tree: man -l docs/man/qrt-trace.1).
+MANPAGES := $(filter $(patsubst %,docs/man/%.1,$(INSTALL_TOOLS)),$(sort $(wildcard docs/man/*.1)))
 
 
 .PHONY: all lib tools check test bench battery install uninstall deps demo \

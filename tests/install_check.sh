@@ -10,6 +10,16 @@ for f in "$stage$prefix/include/qrt/qrt.h" "$libdir/libqrt.a" "$libdir/pkgconfig
 	 "$stage$prefix/bin/qrt" "$stage$prefix/share/man/man1/qrt.1"; do
 	[ -e "$f" ] || { echo "install_check: missing $f"; exit 1; }
 done
+# a command and its page go together: no installed page without its
+# command (qrt-trace's stays in the tree), no command without a page
+for m in "$stage$prefix"/share/man/man1/*.1; do
+	t=$(basename "$m" .1)
+	[ -x "$stage$prefix/bin/$t" ] || { echo "install_check: $m installed without bin/$t"; exit 1; }
+done
+for t in "$stage$prefix"/bin/*; do
+	[ -e "$stage$prefix/share/man/man1/$(basename "$t").1" ] ||
+		{ echo "install_check: $t installed without its man page"; exit 1; }
+done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cat > "$tmp/use.c" <<'C'
