@@ -7,6 +7,7 @@
  * each technique costs; on request the error against samples per pixel
  * (--sweep) as data for the plots. See docs/experiments.md.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -104,7 +105,7 @@ static int sweep(struct run *R, const char *path)
 	FILE *f = fopen(path, "w");
 	size_t t, q;
 	if (!f) {
-		fprintf(stderr, "spinfan: cannot write %s\n", path);
+		fprintf(stderr, "spinfan: %s: cannot open for writing: %s\n", path, strerror(errno));
 		return 1;
 	}
 	printf("\nRMS error against samples per pixel (%ux%u, one render each, time per "
@@ -143,10 +144,8 @@ static int sweep(struct run *R, const char *path)
 			if (y[q] == y[q])
 				fprintf(f, "%u %.6g %.6g\n", sweep_spp[q], y[q], ns[q]);
 	}
-	if (fclose(f) != 0) {
-		fprintf(stderr, "spinfan: cannot write %s\n", path);
+	if (tool_fclose(f, path, 0) != 0)
 		return 1;
-	}
 	return 0;
 }
 

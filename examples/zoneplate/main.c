@@ -8,6 +8,7 @@
  * local frequency (--freq) as data files for the plots.
  * See docs/experiments.md.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -166,7 +167,7 @@ static int sweep(struct run *R, const char *path)
 	FILE *f = fopen(path, "w");
 	size_t t, q;
 	if (!f) {
-		fprintf(stderr, "zoneplate: cannot write %s\n", path);
+		fprintf(stderr, "zoneplate: %s: cannot open for writing: %s\n", path, strerror(errno));
 		return 1;
 	}
 	printf("\nRMS error against samples per pixel (%ux%u, one render each, time per "
@@ -214,10 +215,8 @@ static int sweep(struct run *R, const char *path)
 			if (y[q] == y[q])
 				fprintf(f, "%u %.6g %.6g\n", sweep_spp[q], y[q], ns[q]);
 	}
-	if (fclose(f) != 0) {
-		fprintf(stderr, "zoneplate: cannot write %s\n", path);
+	if (tool_fclose(f, path, 0) != 0)
 		return 1;
-	}
 	return 0;
 }
 
@@ -501,7 +500,7 @@ int main(int argc, char **argv)
 		double *se = calloc(nb * zp_nrows, sizeof *se);
 		size_t *cnt = calloc(nb, sizeof *cnt);
 		if (!f || !se || !cnt) {
-			fprintf(stderr, "zoneplate: cannot write %s\n", freq_path);
+			fprintf(stderr, "zoneplate: %s: cannot open for writing: %s\n", freq_path, strerror(errno));
 			return 1;
 		}
 		for (k = 0; k < npix; k++) {
@@ -528,10 +527,8 @@ int main(int argc, char **argv)
 					fprintf(f, " %.6g", sqrt(se[b * zp_nrows + t] / cnt[b]));
 			fprintf(f, "\n");
 		}
-		if (fclose(f) != 0) {
-			fprintf(stderr, "zoneplate: cannot write %s\n", freq_path);
+		if (tool_fclose(f, freq_path, 0) != 0)
 			return 1;
-		}
 		free(se);
 		free(cnt);
 	}
