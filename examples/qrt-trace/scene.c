@@ -114,9 +114,15 @@ static int read_line(struct parser *P)
 			P->pos++;
 			break;
 		}
+		if (c == '\r') { /* CR, LF and CR LF each end a line, as in the point reader */
+			P->pos++;
+			if (P->pos < P->len && P->text[P->pos] == '\n')
+				P->pos++;
+			break;
+		}
 		if (c == 0)
 			return perr(P, P->line, col, "NUL byte in the scene text");
-		if (incomment || c == ' ' || c == '\t' || c == '\r') {
+		if (incomment || c == ' ' || c == '\t') {
 			P->pos++;
 			col++;
 			continue;

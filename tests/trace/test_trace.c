@@ -481,6 +481,10 @@ static void test_parse_errors(void **state)
 		{ "size\x01 1 1\n", "1:5: control character 0x01" },
 		{ "camera eye 0 0 0 look 0 0 1 fov 40\r\nsize 1 1\r\nsize 2 2\r\n",
 		  "3:1: a second 'size' (the first is on line 2)" },
+		/* CR alone ends a line too (old Mac files), and LF CR is two */
+		{ "camera eye 0 0 0 look 0 0 1 fov 40\rsize 1 1\rsize 2 2\r",
+		  "3:1: a second 'size' (the first is on line 2)" },
+		{ "size 1 1\n\rsize 2 2\n", "3:1: a second 'size' (the first is on line 1)" },
 		{ "size 123456789012345678901234567890123456789012345678901234567890123456789 1\n",
 		  "1:6: word longer than 64 bytes" },
 	};
