@@ -12,7 +12,7 @@
  * - such a scene renders (2x2 pixels, 1 sample, one thread) to finite,
  *   non-negative radiance in every pixel and channel;
  * - a refusal is one line "NAME:LINE:COLUMN: message", with LINE a line of
- *   the input (lines end at LF, as the parser counts them; an empty input
+ *   the input (lines end at LF, CR or CR LF, as the parser counts them; an empty input
  *   has the one empty line 1) and COLUMN in 1 .. that line's length + 1,
  *   and leaves nothing allocated;
  * - parsing the same bytes again gives the same result: the same scene, bit
@@ -323,17 +323,26 @@ static void check_error(const char *err, const char *text, size_t len)
 	col = strtol(p + 1, &end, 10);
 	CHECK(end > p + 1 && end[0] == ':' && end[1] == ' ' && end[2] != 0,
 	      "message without a column or text");
-	/* lines end at LF; a last line without one still counts */
-	for (i = 0; i < len; i++)
-		if (text[i] == '\n' && i + 1 < len)
+	/* lines end at LF, CR or CR LF, as the parser reads them; a last line
+	 * without an end still counts, a line end at the very end starts none */
+	for (i = 0; i < len; i++) {
+		size_t e = i;
+		if (text[i] == '\r' && i + 1 < len && text[i + 1] == '\n')
+			e = i + 1;
+		if (text[i] != '\n' && text[i] != '\r')
+			continue;
+		if (e + 1 < len)
 			nlines++;
-	CHECK(line >= 1 && line <= nlines, "error line outside the input");
-	for (i = 0; i < len && cur < line; i++)
-		if (text[i] == '\n') {
+		if (cur < line) {
 			cur++;
-			start = i + 1;
+			start = e + 1;
 		}
-	for (linelen = 0; start + linelen < len && text[start + linelen] != '\n'; linelen++)
+		i = e;
+	}
+	CHECK(line >= 1 && line <= nlines, "error line outside the input");
+	for (linelen = 0; start + linelen < len && text[start + linelen] != '\n' &&
+			  text[start + linelen] != '\r';
+	     linelen++)
 		;
 	CHECK(col >= 1 && (size_t)col <= linelen + 1, "error column outside its line");
 }
