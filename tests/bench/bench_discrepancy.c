@@ -23,6 +23,13 @@
  * (QRT_BENCH_10S=0 skips this part; QRT_BENCH_10S=T uses T seconds).
  * The 3D star sweep is timed on uniform random points and on
  * Owen-scrambled Sobol' points, where fewer slabs can be skipped.
+ *
+ * Last, the shipped optimized patterns (qrt/optimized.h): each table's edge
+ * discrepancy measured again by the topological sweep, with the time that
+ * takes and the optimizer time recorded in the table, beside a correlated
+ * multi-jittered set of the same N (the best start at large N); and what
+ * the local-move optimizer reaches from that CMJ set in 1, 4 and 16 CPU
+ * seconds at N = 256 and 1024 (QRT_BENCH_OPT=0 skips this part).
  */
 #include <math.h>
 #include <stdio.h>
@@ -33,6 +40,9 @@
 
 #include "qrt/qrt.h"
 #include "qrt/discrepancy.h"
+#include "qrt/optimize.h"
+#include "qrt/optimized.h"
+#include "qrt/patterns.h"
 #include "discrepancy/qrti_discrepancy.h"
 
 static double cpu_ns(void)
@@ -40,6 +50,84 @@ static double cpu_ns(void)
 	struct timespec ts;
 	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
 	return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
+}
+
+static double cpu_s(void *ctx)
+{
+	(void)ctx;
+	return cpu_ns() * 1e-9;
+}
+
+/* A CMJ set of n points on the squarest nx x ny grid (nx the largest
+ * divisor of n at most sqrt(n)), seed 1000. */
+static int cmj(double *out, size_t n)
+{
+	size_t i, nx = 1;
+	for (i = 1; i * i <= n; i++)
+		if (n % i == 0)
+			nx = i;
+	return qrt_pattern_cmj(out, (uint32_t)nx, (uint32_t)(n / nx), 1000);
+}
+
+static void optimized_patterns(void)
+{
+	size_t sizes[16], count = qrt_optimized_sizes(sizes, 16), k;
+	static const size_t on[2] = { 256, 1024 };
+	static const double budget[3] = { 1, 4, 16 };
+	printf("\n| optimized pattern N | edge (table) | edge (measured) | measure time (s) | "
+	       "optimizer CPU time (s, table) | CMJ edge | below CMJ |\n"
+	       "|---|---|---|---|---|---|---|\n");
+	for (k = 0; k < count; k++) {
+		const double *p;
+		struct qrt_optimized_info info;
+		size_t n = sizes[k], es = qrt_discrepancy_edge_topo_scratch_size(n);
+		double *c = malloc(2 * n * sizeof *c), v = 0, vc = 0, t0, t;
+		void *s = malloc(es);
+		if (!c || !s || qrt_optimized_pattern(n, &p, &info) || cmj(c, n))
+			exit(1);
+		t0 = cpu_ns();
+		if (qrt_discrepancy_edge_topo(p, n, s, es, &v))
+			exit(1);
+		t = (cpu_ns() - t0) * 1e-9;
+		if (qrt_discrepancy_edge_topo(c, n, s, es, &vc))
+			exit(1);
+		printf("| %zu | %.6f | %.6f | %.6f | %.0f | %.6f | %.1f%% |\n", n, info.edge, v, t,
+		       info.seconds, vc, 100 * (1 - v / vc));
+		fflush(stdout);
+		free(c);
+		free(s);
+	}
+	printf("\n| local optimizer from CMJ, N | CPU budget (s) | moves | kept | sweeps | "
+	       "edge reached | start |\n|---|---|---|---|---|---|---|\n");
+	for (k = 0; k < 2; k++) {
+		size_t n = on[k], ss = qrt_optimize_local_scratch_size(n, 0);
+		size_t es = qrt_discrepancy_edge_topo_scratch_size(n);
+		double *c = malloc(2 * n * sizeof *c), *out = malloc(2 * n * sizeof *out), v0 = 0;
+		void *s = malloc(ss > es ? ss : es);
+		int b;
+		if (!c || !out || !s || cmj(c, n) || qrt_discrepancy_edge_topo(c, n, s, es, &v0))
+			exit(1);
+		for (b = 0; b < 3; b++) {
+			struct qrt_opt_local_params p;
+			struct qrt_opt_local_status st;
+			memset(&p, 0, sizeof p);
+			p.n = n;
+			p.start = c;
+			p.max_seconds = budget[b];
+			p.clock = cpu_s;
+			p.seed = 1;
+			p.step = 0.5;
+			if (qrt_optimize_local(&p, out, s, ss, &st))
+				exit(1);
+			printf("| %zu | %.0f | %llu | %llu | %llu | %.6f | %.6f |\n", n, budget[b],
+			       (unsigned long long)st.moves, (unsigned long long)st.accepted,
+			       (unsigned long long)st.sweeps, st.best, v0);
+			fflush(stdout);
+		}
+		free(c);
+		free(out);
+		free(s);
+	}
 }
 
 static double *pts;
@@ -234,6 +322,7 @@ int main(void)
 {
 	const size_t NMAX = (size_t)1 << 20;
 	const char *capenv = getenv("QRT_BENCH_CAP"), *tenenv = getenv("QRT_BENCH_10S");
+	const char *optenv = getenv("QRT_BENCH_OPT");
 	double cap = capenv ? atof(capenv) : 2.0, ten = tenenv ? atof(tenenv) : 10.0;
 	qrt_mwc g;
 	size_t i, ss;
@@ -327,6 +416,8 @@ int main(void)
 			fflush(stdout);
 		}
 	}
+	if (!optenv || atoi(optenv) != 0)
+		optimized_patterns();
 	free(pts);
 	free(sob);
 	free(scratch);
