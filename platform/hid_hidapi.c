@@ -156,12 +156,12 @@ static void hidb_close(void *ctx)
 }
 
 const qrt_source_backend qrt_backend_hid = {
-	"hid",
-	"HID entropy device via hidapi (hidraw)",
-	{ 8, 4000u },
-	sizeof(struct hid_ctx),
-	hid_probe,
-	hidb_open,
-	hidb_read,
-	hidb_close,
+	.name = "hid",
+	.summary = "HID entropy device via hidapi (hidraw)",
+	.claim = { .sample_bits = 8, .h_millibits = 4000u },
+	.ctx_size = sizeof(struct hid_ctx),
+	.probe = hid_probe,
+	.open = hidb_open,
+	.read = hidb_read,
+	.close = hidb_close,
 };

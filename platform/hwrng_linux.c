@@ -202,12 +202,12 @@ static void hwrng_close(void *ctx)
 }
 
 const qrt_source_backend qrt_backend_hwrng = {
-	"hwrng",
-	"Linux /dev/hwrng (kernel hw_random driver)",
-	{ 8, HWRNG_H_MILLIBITS },
-	sizeof(struct hwrng_ctx),
-	hwrng_probe,
-	hwrng_open,
-	hwrng_read,
-	hwrng_close,
+	.name = "hwrng",
+	.summary = "Linux /dev/hwrng (kernel hw_random driver)",
+	.claim = { .sample_bits = 8, .h_millibits = HWRNG_H_MILLIBITS },
+	.ctx_size = sizeof(struct hwrng_ctx),
+	.probe = hwrng_probe,
+	.open = hwrng_open,
+	.read = hwrng_read,
+	.close = hwrng_close,
 };

@@ -138,23 +138,23 @@ static void jitter_close(void *ctx)
 }
 
 const qrt_source_backend qrt_backend_jitter = {
-	"jitter",
-	"clock_gettime(CLOCK_MONOTONIC) around a 1 ms nanosleep",
-	{ 8, SLEEP_H_MILLIBITS },
-	sizeof(struct qrti_jitter),
-	jitter_probe,
-	jitter_open,
-	jitter_read,
-	jitter_close,
+	.name = "jitter",
+	.summary = "clock_gettime(CLOCK_MONOTONIC) around a 1 ms nanosleep",
+	.claim = { .sample_bits = 8, .h_millibits = SLEEP_H_MILLIBITS },
+	.ctx_size = sizeof(struct qrti_jitter),
+	.probe = jitter_probe,
+	.open = jitter_open,
+	.read = jitter_read,
+	.close = jitter_close,
 };
 
 const qrt_source_backend qrt_backend_jitter_busy = {
-	"jitter-busy",
-	"clock_gettime(CLOCK_MONOTONIC) around a short busy loop",
-	{ 8, BUSY_H_MILLIBITS },
-	sizeof(struct qrti_jitter),
-	busy_probe,
-	busy_open,
-	jitter_read,
-	jitter_close,
+	.name = "jitter-busy",
+	.summary = "clock_gettime(CLOCK_MONOTONIC) around a short busy loop",
+	.claim = { .sample_bits = 8, .h_millibits = BUSY_H_MILLIBITS },
+	.ctx_size = sizeof(struct qrti_jitter),
+	.probe = busy_probe,
+	.open = busy_open,
+	.read = jitter_read,
+	.close = jitter_close,
 };

@@ -76,12 +76,12 @@ static void os_close(void *ctx)
 }
 
 const qrt_source_backend qrt_backend_os = {
-	"os",
-	"the operating system's generator: getrandom(2)",
-	{ 8, OS_H_MILLIBITS },
-	sizeof(struct os_ctx),
-	os_probe,
-	os_open,
-	os_read,
-	os_close,
+	.name = "os",
+	.summary = "the operating system's generator: getrandom(2)",
+	.claim = { .sample_bits = 8, .h_millibits = OS_H_MILLIBITS },
+	.ctx_size = sizeof(struct os_ctx),
+	.probe = os_probe,
+	.open = os_open,
+	.read = os_read,
+	.close = os_close,
 };

@@ -101,18 +101,12 @@ static int rdrand_read(void *ctx, uint64_t *samples, size_t n, char *reason,
 	return 0;
 }
 
-static void rdrand_close(void *ctx)
-{
-	(void)ctx;
-}
-
 const qrt_source_backend qrt_backend_rdrand = {
-	"rdrand",
-	"x86 RDRAND instruction (DRBG output)",
-	{ 64, RDRAND_H_MILLIBITS },
-	sizeof(struct rdrand_ctx),
-	rdrand_probe,
-	rdrand_open,
-	rdrand_read,
-	rdrand_close,
+	.name = "rdrand",
+	.summary = "x86 RDRAND instruction (DRBG output)",
+	.claim = { .sample_bits = 64, .h_millibits = RDRAND_H_MILLIBITS },
+	.ctx_size = sizeof(struct rdrand_ctx),
+	.probe = rdrand_probe,
+	.open = rdrand_open,
+	.read = rdrand_read,
 };

@@ -90,18 +90,12 @@ static int rdseed_read(void *ctx, uint64_t *samples, size_t n, char *reason,
 	return 0;
 }
 
-static void rdseed_close(void *ctx)
-{
-	(void)ctx;
-}
-
 const qrt_source_backend qrt_backend_rdseed = {
-	"rdseed",
-	"x86 RDSEED instruction (conditioned noise source)",
-	{ 64, RDSEED_H_MILLIBITS },
-	sizeof(struct rdseed_ctx),
-	rdseed_probe,
-	rdseed_open,
-	rdseed_read,
-	rdseed_close,
+	.name = "rdseed",
+	.summary = "x86 RDSEED instruction (conditioned noise source)",
+	.claim = { .sample_bits = 64, .h_millibits = RDSEED_H_MILLIBITS },
+	.ctx_size = sizeof(struct rdseed_ctx),
+	.probe = rdseed_probe,
+	.open = rdseed_open,
+	.read = rdseed_read,
 };

@@ -223,12 +223,12 @@ static void usb_close(void *ctx)
 }
 
 const qrt_source_backend qrt_backend_usb = {
-	"usb",
-	"USB bulk entropy device via libusb-1.0 (ChaosKey raw samples)",
-	{ 12, 3000u },
-	sizeof(struct usb_ctx),
-	usb_probe,
-	usb_open,
-	usb_read,
-	usb_close,
+	.name = "usb",
+	.summary = "USB bulk entropy device via libusb-1.0 (ChaosKey raw samples)",
+	.claim = { .sample_bits = 12, .h_millibits = 3000u },
+	.ctx_size = sizeof(struct usb_ctx),
+	.probe = usb_probe,
+	.open = usb_open,
+	.read = usb_read,
+	.close = usb_close,
 };

@@ -28,17 +28,22 @@ static int absent_read(void *ctx, uint64_t *s, size_t n, char *reason, size_t le
 	return absent_probe(NULL, reason, len);
 }
 
-static void absent_close(void *ctx)
-{
-	(void)ctx;
-}
-
 const qrt_source_backend qrt_backend_rdrand = {
-	"rdrand", "x86 RDRAND instruction", { 64, 32000u }, 8,
-	absent_probe, absent_open, absent_read, absent_close,
+	.name = "rdrand",
+	.summary = "x86 RDRAND instruction",
+	.claim = { .sample_bits = 64, .h_millibits = 32000u },
+	.ctx_size = 8,
+	.probe = absent_probe,
+	.open = absent_open,
+	.read = absent_read,
 };
 
 const qrt_source_backend qrt_backend_rdseed = {
-	"rdseed", "x86 RDSEED instruction", { 64, 48000u }, 8,
-	absent_probe, absent_open, absent_read, absent_close,
+	.name = "rdseed",
+	.summary = "x86 RDSEED instruction",
+	.claim = { .sample_bits = 64, .h_millibits = 48000u },
+	.ctx_size = 8,
+	.probe = absent_probe,
+	.open = absent_open,
+	.read = absent_read,
 };

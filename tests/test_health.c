@@ -418,6 +418,40 @@ static void open_argument_checks(void **state)
 	qrt_source_close(&s);
 }
 
+/* Required fields of a backend table are checked; the optional close() may
+ * be NULL (mock_backend has none, so every test here runs without it). */
+static void backend_table_fields(void **state)
+{
+	struct mock_config c = cfg8(MOCK_NONE, 0);
+	char why[QRT_SOURCE_REASON_MAX];
+	qrt_source_backend b;
+	qrt_source s;
+	int k;
+	(void)state;
+	assert_null(mock_backend.close);
+	for (k = 0; k < 7; k++) {
+		b = mock_backend;
+		switch (k) {
+		case 0: b.name = NULL; break;
+		case 1: b.summary = NULL; break;
+		case 2: b.ctx_size = 0; break;
+		case 3: b.probe = NULL; break;
+		case 4: b.open = NULL; break;
+		case 5: b.read = NULL; break;
+		default: break; /* complete */
+		}
+		if (k < 6) {
+			assert_int_equal(qrt_source_probe(&b, &c, why, sizeof why), QRT_EINVAL);
+			assert_int_equal(qrt_source_open(&s, &b, &c, ctxmem, sizeof ctxmem, 0),
+					 QRT_EINVAL);
+		} else {
+			assert_int_equal(qrt_source_probe(&b, &c, why, sizeof why), 0);
+			assert_int_equal(qrt_source_open(&s, &b, &c, ctxmem, sizeof ctxmem, 0), 0);
+		}
+		qrt_source_close(&s);
+	}
+}
+
 static void binary_source(void **state)
 {
 	struct mock_config c = cfg8(MOCK_NONE, 0);
@@ -529,6 +563,7 @@ int main(void)
 		cmocka_unit_test(eagain_is_retryable),
 		cmocka_unit_test(wide_sample_rejected),
 		cmocka_unit_test(open_argument_checks),
+		cmocka_unit_test(backend_table_fields),
 		cmocka_unit_test(binary_source),
 		cmocka_unit_test(pack_widths),
 		cmocka_unit_test(pool_combines_and_reports),

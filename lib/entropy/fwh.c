@@ -127,18 +127,12 @@ static int fwh_read(void *ctx, uint64_t *samples, size_t n, char *reason,
 	return 0;
 }
 
-static void fwh_close(void *ctx)
-{
-	(void)ctx;
-}
-
 const qrt_source_backend qrt_backend_fwh = {
-	"fwh",
-	"Intel 82802 firmware-hub RNG registers (bare metal, hooks)",
-	{ 8, FWH_H_MILLIBITS },
-	sizeof(struct fwh_ctx),
-	fwh_probe,
-	fwh_open,
-	fwh_read,
-	fwh_close,
+	.name = "fwh",
+	.summary = "Intel 82802 firmware-hub RNG registers (bare metal, hooks)",
+	.claim = { .sample_bits = 8, .h_millibits = FWH_H_MILLIBITS },
+	.ctx_size = sizeof(struct fwh_ctx),
+	.probe = fwh_probe,
+	.open = fwh_open,
+	.read = fwh_read,
 };

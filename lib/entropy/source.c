@@ -9,10 +9,17 @@
 /* Samples fetched per backend call inside the core (stack buffer). */
 #define CHUNK 64u
 
+/* The required fields of a backend table (qrt/source.h). */
+static int complete(const qrt_source_backend *b)
+{
+	return b && b->name && b->summary && b->ctx_size > 0 && b->probe &&
+	       b->open && b->read;
+}
+
 int qrt_source_probe(const qrt_source_backend *b, const void *config,
 		     char *reason, size_t reason_len)
 {
-	if (!b || !reason || reason_len == 0)
+	if (!complete(b) || !reason || reason_len == 0)
 		return QRT_EINVAL;
 	reason[0] = '\0';
 	return b->probe(config, reason, reason_len);
@@ -176,7 +183,7 @@ int qrt_source_open(qrt_source *s, const qrt_source_backend *b,
 	if (!s)
 		return QRT_EINVAL;
 	memset(s, 0, sizeof *s);
-	if (!b || !ctx_mem || b->ctx_size == 0 ||
+	if (!complete(b) || !ctx_mem ||
 	    ((uintptr_t)ctx_mem % QRT_SOURCE_CTX_ALIGN) != 0 ||
 	    alpha_log2 > QRT_HEALTH_ALPHA_LOG2_MAX)
 		return QRT_EINVAL;
@@ -199,7 +206,9 @@ int qrt_source_open(qrt_source *s, const qrt_source_backend *b,
 			     s->info.h_millibits, alpha_log2);
 	if (rc) {
 		set_reason(s, "backend claims an invalid width or entropy");
-		b->close(ctx_mem);
+		if (b->close)
+			b->close(ctx_mem);
+		qrt_wipe(ctx_mem, b->ctx_size);
 		s->ctx = NULL;
 		return rc;
 	}
@@ -301,7 +310,8 @@ void qrt_source_close(qrt_source *s)
 	if (!s)
 		return;
 	if (s->backend && s->ctx) {
-		s->backend->close(s->ctx);
+		if (s->backend->close)
+			s->backend->close(s->ctx);
 		qrt_wipe(s->ctx, s->backend->ctx_size);
 	}
 	qrt_wipe(&s->health, sizeof s->health);

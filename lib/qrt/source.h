@@ -78,52 +78,68 @@ typedef struct qrt_source_info {
 } qrt_source_info;
 
 /**
- * A backend. All function pointers are required; the core never calls the
- * OS itself. `config` is backend-specific (documented with each backend,
- * NULL means "the default device, the real hardware"); backends use it for
- * device paths, USB profiles and the injectable hooks that tests use.
+ * A backend: one `const` table per source, in the manner of libusb's
+ * usbi_os_backend. Fill it with C99 designated initializers
+ * (`.probe = rdrand_probe`), so that adding or reordering a field never
+ * shifts the others. Each field below is marked REQUIRED or OPTIONAL; the
+ * core checks the optional ones for NULL, and qrt_source_probe() and
+ * qrt_source_open() refuse (QRT_EINVAL) a table whose required fields are
+ * missing. The core never calls the OS itself. `config` is backend-specific
+ * (documented with each backend, NULL means "the default device, the real
+ * hardware"); backends use it for device paths, USB profiles and the
+ * injectable hooks that tests use.
  *
  * Each function that can fail returns 0 or a negative QRT_E... code and then
  * writes a one-line human reason (NUL-terminated, truncated to reason_len)
  * that names the cause, e.g. "CPUID.(EAX=7):EBX bit 18 (RDSEED) is clear".
  */
 typedef struct qrt_source_backend {
-	/** Short stable name: "rdrand", "hwrng", "jitter", ... */
+	/** REQUIRED. Short stable name: "rdrand", "hwrng", "jitter", ... */
 	const char *name;
-	/** One-line description for listings. */
+	/** REQUIRED. One-line description for listings. */
 	const char *summary;
-	/** The default claim (the one open() reports for config == NULL). */
+	/**
+	 * REQUIRED. The default claim: what open() reports for config ==
+	 * NULL, or for a source that measures itself at open (the jitter
+	 * backends) the ceiling it will not exceed.
+	 */
 	qrt_source_info claim;
-	/** Bytes of private context this backend needs (at least 1). */
+	/** REQUIRED. Bytes of private context this backend needs (at least 1). */
 	size_t ctx_size;
 
 	/**
-	 * Whether the source exists and could be opened: 0, QRT_ENODEV
-	 * (absent), QRT_EACCES (present but not permitted) or QRT_ENOTSUP
-	 * (this build or CPU cannot have it). Cheap; opens nothing that stays
-	 * open.
+	 * REQUIRED. Whether the source exists and could be opened: 0,
+	 * QRT_ENODEV (absent), QRT_EACCES (present but not permitted) or
+	 * QRT_ENOTSUP (this build or CPU cannot have it). Cheap; opens
+	 * nothing that stays open.
 	 */
 	int (*probe)(const void *config, char *reason, size_t reason_len);
 
 	/**
-	 * Opens the source into ctx (ctx_size bytes, zeroed by the caller) and
-	 * fills *info. May run a backend-specific sanity check (e.g. RDRAND's
-	 * "8 samples must mostly differ"). On failure ctx needs no close().
+	 * REQUIRED. Opens the source into ctx (ctx_size bytes, zeroed by the
+	 * caller) and fills *info. May run a backend-specific sanity check
+	 * (e.g. RDRAND's "8 samples must mostly differ") or measure the
+	 * source and settle its claim (the jitter backends). On failure ctx
+	 * needs no close().
 	 */
 	int (*open)(void *ctx, const void *config, qrt_source_info *info,
 		    char *reason, size_t reason_len);
 
 	/**
-	 * Reads exactly n raw samples (each in the low info.sample_bits bits
-	 * of a uint64_t, higher bits zero) or fails. A short delivery is a
-	 * failure (QRT_EIO, with a reason saying how many arrived), never a
-	 * smaller n. QRT_EAGAIN means "retry later"; every other error means
-	 * the source is gone or broken.
+	 * REQUIRED. Reads exactly n raw samples (each in the low
+	 * info.sample_bits bits of a uint64_t, higher bits zero) or fails. A
+	 * short delivery is a failure (QRT_EIO, with a reason saying how many
+	 * arrived), never a smaller n. QRT_EAGAIN means "retry later"; every
+	 * other error means the source is gone or broken.
 	 */
 	int (*read)(void *ctx, uint64_t *samples, size_t n, char *reason,
 		    size_t reason_len);
 
-	/** Releases what open() acquired and wipes secrets held in ctx. */
+	/**
+	 * OPTIONAL (NULL: open() acquires nothing). Releases what open()
+	 * acquired. The core wipes the whole context after it, so a backend
+	 * need not wipe secrets itself.
+	 */
 	void (*close)(void *ctx);
 } qrt_source_backend;
 
@@ -135,12 +151,24 @@ enum qrt_source_state {
 	QRT_SOURCE_FAILED = 3   /**< permanent; see fail_code and reason */
 };
 
-/** An opened source: a backend, its context and its health state. */
+/**
+ * An opened source: a backend, its context and its health state.
+ *
+ * The caller owns the struct but writes none of its fields; only the
+ * qrt_source_* functions do. A caller may READ every field documented here,
+ * at any time after qrt_source_open() (also after it failed: then backend
+ * and reason say what was tried and why it failed) and until
+ * qrt_source_close(): `backend` (name, summary), `info` (the width and the
+ * claim the source settled on), `state`, `fail_code`, `samples_per_block`,
+ * the counters and `health` (cutoffs and alarm counts). `ctx` is the
+ * backend's private memory: opaque. Prefer qrt_source_reason() to reading
+ * `reason` directly.
+ */
 typedef struct qrt_source {
 	const qrt_source_backend *backend;
-	void *ctx;                 /**< caller-provided, backend->ctx_size bytes */
-	qrt_source_info info;
-	qrt_health health;
+	void *ctx;                 /**< opaque: caller-provided, backend->ctx_size bytes */
+	qrt_source_info info;      /**< what open() reported: width and claim */
+	qrt_health health;         /**< health state and cutoffs (qrt/health.h) */
 	int state;                 /**< enum qrt_source_state */
 	int fail_code;             /**< the error a failed source returns */
 	uint32_t samples_per_block; /**< raw samples per 32-byte conditioned block */
@@ -152,7 +180,8 @@ typedef struct qrt_source {
 
 /**
  * Probes a backend (qrt_source_backend.probe) with a NUL-terminated reason.
- * Returns QRT_EINVAL for a NULL backend or a reason_len of 0.
+ * Returns QRT_EINVAL for a NULL backend, a table missing a required field
+ * or a reason_len of 0.
  */
 QRT_API int qrt_source_probe(const qrt_source_backend *b, const void *config,
 			     char *reason, size_t reason_len);
@@ -165,7 +194,8 @@ QRT_API size_t qrt_source_ctx_size(const qrt_source_backend *b);
  * aligned to QRT_SOURCE_CTX_ALIGN; it is zeroed here), sets up the health
  * tests for the backend's claim with false-alarm rate 2^-alpha_log2
  * (0 means QRT_HEALTH_ALPHA_LOG2_DEFAULT) and runs the start-up test.
- * Returns 0, QRT_EINVAL (bad arguments or an invalid claim), QRT_ENOSPC
+ * Returns 0, QRT_EINVAL (bad arguments, a backend table missing a required
+ * field, or an invalid claim), QRT_ENOSPC
  * (context too small), the backend's open() error, or the start-up result
  * (then the source is open but failed; close it). s->reason says why.
  */

@@ -117,18 +117,12 @@ static int mock_read(void *ctx, uint64_t *samples, size_t n, char *reason,
 	return 0;
 }
 
-static void mock_close(void *ctx)
-{
-	(void)ctx;
-}
-
 const qrt_source_backend mock_backend = {
-	"mock",
-	"scripted test source",
-	{ 8, 4000 },
-	sizeof(struct mock_ctx),
-	mock_probe,
-	mock_open,
-	mock_read,
-	mock_close,
+	.name = "mock",
+	.summary = "scripted test source",
+	.claim = { .sample_bits = 8, .h_millibits = 4000 },
+	.ctx_size = sizeof(struct mock_ctx),
+	.probe = mock_probe,
+	.open = mock_open,
+	.read = mock_read,
 };
