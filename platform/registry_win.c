@@ -1,30 +1,10 @@
 /* SPDX-License-Identifier: MIT */
-/* The backends of a Windows build (no hwrng, usb, hid): see qrt/platform.h. */
-#include "qrt/platform.h"
+/* The backends of a Windows build (no hwrng, usb, hid), in listing order
+ * (the lookups are shared: lib/entropy/registry.c). */
+#include "entropy/qrti_platform.h"
 
-#include <string.h>
-
-static const qrt_source_backend *const backends[] = {
-	&qrt_backend_rdrand, &qrt_backend_rdseed, 
-	&qrt_backend_fwh,    &qrt_backend_jitter, &qrt_backend_jitter_busy,
-	&qrt_backend_os,
+const qrt_source_backend *const qrtp_backends[] = {
+	&qrt_backend_rdrand, &qrt_backend_rdseed, &qrt_backend_fwh,
+	&qrt_backend_jitter, &qrt_backend_jitter_busy, &qrt_backend_os,
 };
-
-size_t qrt_platform_backend_count(void)
-{
-	return sizeof backends / sizeof backends[0];
-}
-
-const qrt_source_backend *qrt_platform_backend(size_t i)
-{
-	return i < qrt_platform_backend_count() ? backends[i] : NULL;
-}
-
-const qrt_source_backend *qrt_platform_find(const char *name)
-{
-	size_t i;
-	for (i = 0; name && i < qrt_platform_backend_count(); i++)
-		if (!strcmp(backends[i]->name, name))
-			return backends[i];
-	return NULL;
-}
+const size_t qrtp_backend_count = sizeof qrtp_backends / sizeof qrtp_backends[0];

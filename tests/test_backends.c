@@ -450,9 +450,41 @@ static int mock_now(void *user, uint64_t *t)
 	return 0;
 }
 
-static void no_wait(void *user)
+static void no_wait(void *user, uint32_t loops)
 {
 	(void)user;
+	(void)loops;
+}
+
+/* A 10 MHz clock (QueryPerformanceCounter's usual rate) timing a busy loop
+ * of which 100 iterations take one tick, with a little noise: the first
+ * loop (1024 iterations, about 10 ticks) is too short to resolve, so the
+ * backend must lengthen it until the timer test passes. */
+struct coarse_clock {
+	uint64_t t, calls;
+	uint32_t last_loops, max_loops;
+	uint64_t waits;
+};
+
+static int coarse_now(void *user, uint64_t *t)
+{
+	struct coarse_clock *m = (struct coarse_clock *)user;
+	m->calls++;
+	*t = m->t;
+	return 0;
+}
+
+static void coarse_wait(void *user, uint32_t loops)
+{
+	struct coarse_clock *m = (struct coarse_clock *)user;
+	uint64_t z = (++m->waits) * UINT64_C(0x9E3779B97F4A7C15);
+	z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
+	z ^= z >> 27;
+	m->last_loops = loops;
+	if (loops > m->max_loops)
+		m->max_loops = loops;
+	/* loops/100 ticks, plus 0..loops/800 ticks of noise */
+	m->t += loops / 100u + (loops >= 800u ? z % (loops / 800u + 1u) : 0u);
 }
 
 static void jitter_timer_refused(void **state)
@@ -478,6 +510,36 @@ static void jitter_timer_refused(void **state)
 			qrt_source_close(&s);
 		}
 	}
+}
+
+static void jitter_busy_adapts_to_coarse_clock(void **state)
+{
+	struct coarse_clock m;
+	struct qrt_jitter_config c;
+	qrt_source s;
+	uint64_t raw[64];
+	int rc;
+	(void)state;
+	memset(&m, 0, sizeof m);
+	c.now = coarse_now;
+	c.wait = coarse_wait;
+	c.user = &m;
+	rc = open_b(&s, &qrt_backend_jitter_busy, &c);
+	if (rc)
+		fail_msg("%s", qrt_source_reason(&s));
+	/* 1024 iterations are 10 ticks: refused before; now the loop grew to
+	 * at least 64 ticks (6400 iterations -> 8192) and stayed there */
+	assert_true(m.max_loops >= 8192u);
+	assert_int_equal(m.last_loops, m.max_loops);
+	assert_int_equal(qrt_source_read_raw(&s, raw, N_OF(raw)), 0);
+	assert_int_equal(m.last_loops, m.max_loops);
+	qrt_source_close(&s);
+	/* a clock that never resolves any loop length is still refused */
+	memset(&m, 0, sizeof m);
+	c.wait = no_wait;
+	assert_int_equal(open_b(&s, &qrt_backend_jitter_busy, &c), QRT_ENOTSUP);
+	assert_non_null(strstr(qrt_source_reason(&s), "stuck timer"));
+	qrt_source_close(&s);
 }
 
 static void jitter_mock_good_then_stops(void **state)
@@ -551,6 +613,7 @@ int main(void)
 		cmocka_unit_test(hwrng_short_reads_gathered),
 		cmocka_unit_test(jitter_real),
 		cmocka_unit_test(jitter_timer_refused),
+		cmocka_unit_test(jitter_busy_adapts_to_coarse_clock),
 		cmocka_unit_test(jitter_mock_good_then_stops),
 		cmocka_unit_test(os_real),
 		cmocka_unit_test(fwh_hosted_refuses),

@@ -2,10 +2,12 @@
 /*
  * qrt/platform.h - the entropy backends this build has, and their configs.
  *
- * The backend tables live in platform/ (one file each; platform/platform.mk
- * picks the files for the target) except qrt_backend_fwh, which is portable
- * and lives in lib/. A backend that is declared here but not compiled for
- * the target is simply absent from qrt_platform_backend(); use
+ * Most backend tables live in platform/ (one file each; platform/platform.mk
+ * picks the files for the target). Those whose logic every platform shares
+ * live in lib/entropy/ and take only their OS calls from a platform file
+ * (jitter, jitter-busy and os; the registry's lookups likewise), and
+ * qrt_backend_fwh is portable. A backend that is declared here but not
+ * compiled for the target is simply absent from qrt_platform_backend(); use
  * qrt_platform_find() rather than naming the symbol in portable code.
  *
  * Every config is optional (NULL: the real device). The hooks exist so tests
@@ -61,16 +63,23 @@ struct qrt_hwrng_config {
 	void *user;
 };
 
-/* ---- sleep / busy-loop jitter (platform/jitter_posix.c, jitter_win.c) - */
+/* ---- sleep / busy-loop jitter (lib/entropy/jitter.c) ------------------ */
 
-/**
- * Clock and delay hooks (tests compile a mock clock). now() returns a tick
- * count (ns on POSIX, QueryPerformanceCounter ticks on Windows) and 0, or a
- * negative code; wait() is the 1 ms sleep or the busy loop.
+/*
+ * The jitter backends are shared code (lib/entropy/jitter.c); each platform
+ * file (platform/jitter_posix.c, platform/jitter_win.c) supplies only its
+ * clock, its 1 ms sleep and its busy loop. config: optional const struct
+ * qrt_jitter_config * whose hooks replace the platform's (tests compile a
+ * mock clock); NULL members keep the platform's.
+ *
+ * now() returns a tick count (ns on POSIX, QueryPerformanceCounter ticks on
+ * Windows) and 0, or a negative code. wait(user, loops) is the delay being
+ * timed: the 1 ms sleep (loops is 0) or, for jitter-busy, a busy loop of
+ * `loops` iterations.
  */
 struct qrt_jitter_config {
 	int (*now)(void *user, uint64_t *ticks);
-	void (*wait)(void *user);
+	void (*wait)(void *user, uint32_t loops);
 	void *user;
 };
 /**
@@ -81,6 +90,17 @@ struct qrt_jitter_config {
 #define QRT_JITTER_CAL_SAMPLES 64
 #define QRT_JITTER_CAL_MIN_DISTINCT 16
 #define QRT_JITTER_CAL_MIN_DISTINCT_BUSY 4
+/**
+ * The busy loop adapts to the clock: it starts at QRT_JITTER_BUSY_LOOPS_MIN
+ * iterations and doubles (at most QRT_JITTER_BUSY_DOUBLINGS times) until
+ * every one of the timer test's deltas spans at least
+ * QRT_JITTER_BUSY_MIN_TICKS ticks and the test passes. A 1 us loop spans
+ * ~1000 ticks of a ns clock but only ~10 of Windows' 10 MHz
+ * QueryPerformanceCounter, where a fixed loop sometimes failed the test.
+ */
+#define QRT_JITTER_BUSY_LOOPS_MIN 1024u
+#define QRT_JITTER_BUSY_DOUBLINGS 12u
+#define QRT_JITTER_BUSY_MIN_TICKS 64u
 
 /* ---- USB bulk devices via libusb-1.0 (platform/usb_libusb.c) ---------- */
 

@@ -4,7 +4,11 @@
 # keep the rules of lib/ that a compiler can see:
 #  - no global state: .data and .bss are empty in every object;
 #  - no OS, stdio or malloc: the only undefined symbols are the core's own
-#    (qrt_, qrti_), the compiler's runtime helpers (__aeabi_*, __gnu_*,
+#    (qrt_, qrti_), the platform hooks of the shared backends (qrtp_: the
+#    jitter and OS backends and the registry live in lib/entropy/ and call
+#    the clock or generator that a platform/ file supplies; the firmware
+#    links none of them, since nothing it uses names those backends), the
+#    compiler's runtime helpers (__aeabi_*, __gnu_*,
 #    __*di3 and friends from libgcc), the four functions GCC may emit
 #    even with -ffreestanding (memcpy, memmove, memset, memcmp), the pure
 #    <string.h> functions that touch no global state and allocate nothing
@@ -21,7 +25,7 @@ if [ "$totals" != 0 ]; then
 	fail=1
 fi
 ext=$($nm -u "$@" | awk 'NF == 2 { print $2 }' | sort -u |
-	grep -Ev '^(qrti?_.*|__aeabi_.*|__gnu_.*|__[a-z]+[sdt]i[23]|memcpy|memmove|memset|memcmp|memchr|strlen|strnlen|strcmp|strncmp|strchr|strrchr|strspn|strcspn|strstr)$')
+	grep -Ev '^(qrt[ip]?_.*|__aeabi_.*|__gnu_.*|__[a-z]+[sdt]i[23]|memcpy|memmove|memset|memcmp|memchr|strlen|strnlen|strcmp|strncmp|strchr|strrchr|strspn|strcspn|strstr)$')
 math=
 bad=
 if [ -n "$ext" ]; then

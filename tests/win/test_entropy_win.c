@@ -54,17 +54,8 @@ static void real_source(const char *name)
 	rc = qrt_source_open(&s, b, NULL, mem, sizeof mem, 0);
 	snprintf(label, sizeof label, "%s open + 1024-sample start-up test (%s)", name,
 		 rc ? qrt_source_reason(&s) : "passed");
-	/* A busy loop of 32768 iterations sometimes spans too few ticks of
-	 * Wine's 10 MHz QueryPerformanceCounter on a quiet machine; the timer
-	 * test then refuses the source, which is its documented behaviour (the
-	 * refusal itself is tested with fake clocks below). Only that refusal
-	 * is a skip; any other failure still fails. */
-	if (rc == QRT_ENOTSUP && !strcmp(name, "jitter-busy") &&
-	    strstr(qrt_source_reason(&s), "timer test")) {
-		count++;
-		printf("ok %d - %s # SKIP timer too coarse on this machine\n", count, label);
-		return;
-	}
+	/* jitter-busy lengthens its loop until QueryPerformanceCounter
+	 * resolves it (lib/entropy/jitter.c), so a refusal here is a failure */
 	CHECK(rc == 0, label);
 	if (rc)
 		return;
@@ -104,9 +95,53 @@ static int mock_now(void *user, uint64_t *t)
 	return 0;
 }
 
-static void no_wait(void *user)
+static void no_wait(void *user, uint32_t loops)
 {
 	(void)user;
+	(void)loops;
+}
+
+/* 10 MHz ticks, 100 loop iterations per tick plus a little noise: the
+ * busy loop must grow from 1024 iterations (10 ticks) until the timer test
+ * passes, as it must on Wine's QueryPerformanceCounter. */
+struct coarse_clock {
+	uint64_t t, waits;
+	uint32_t max_loops;
+};
+
+static int coarse_now(void *user, uint64_t *t)
+{
+	*t = ((struct coarse_clock *)user)->t;
+	return 0;
+}
+
+static void coarse_wait(void *user, uint32_t loops)
+{
+	struct coarse_clock *m = (struct coarse_clock *)user;
+	uint64_t z = (++m->waits) * 0x9E3779B97F4A7C15ull;
+	z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+	z ^= z >> 27;
+	if (loops > m->max_loops)
+		m->max_loops = loops;
+	m->t += loops / 100u + (loops >= 800u ? z % (loops / 800u + 1u) : 0u);
+}
+
+static void coarse_busy(void)
+{
+	struct coarse_clock m;
+	struct qrt_jitter_config c;
+	qrt_source s;
+	char label[160];
+	int rc;
+	memset(&m, 0, sizeof m);
+	c.now = coarse_now;
+	c.wait = coarse_wait;
+	c.user = &m;
+	rc = qrt_source_open(&s, &qrt_backend_jitter_busy, &c, mem, sizeof mem, 0);
+	snprintf(label, sizeof label, "busy loop grows on a 10 MHz clock to %u iterations (%s)",
+		 (unsigned)m.max_loops, rc ? qrt_source_reason(&s) : "opened");
+	CHECK(rc == 0 && m.max_loops >= 8192u, label);
+	qrt_source_close(&s);
 }
 
 static void mock_clocks(void)
@@ -177,6 +212,7 @@ int main(void)
 	real_source("os");
 	real_source("rdrand");
 	mock_clocks();
+	coarse_busy();
 	CHECK(qrt_platform_find("hwrng") == NULL, "no hwrng in a Windows build");
 	printf("1..%d\n", count);
 	return failures;
