@@ -253,6 +253,78 @@ QRT_API int qrt_sp90b_expand_bits(const uint8_t *s, size_t n, unsigned bits,
 QRT_API double qrt_sp90b_plocal(uint64_t N, uint64_t r);
 
 /* ===================================================================== */
+/* SP 800-90B non-IID assessment, as NIST's ea_non_iid computes it        */
+/* ===================================================================== */
+
+/** Every estimator (bit e of a mask selects estimator e). */
+#define QRT_SP90B_ALL ((1u << QRT_SP90B_NEST) - 1u)
+
+/** Which estimators an assessment runs, and an optional progress hook. */
+typedef struct qrt_sp90b_assess_opts {
+	uint32_t original;  /**< on the samples (bit e: estimator e) */
+	uint32_t bitstring; /**< on the bitstring of the samples */
+	/** Called before each estimator runs (NULL: none). */
+	void (*progress)(void *user, int est, int on_bitstring);
+	void *user;
+} qrt_sp90b_assess_opts;
+
+/**
+ * One assessment of n samples of N = bits bits (SP 800-90B 3.1.3 and 6.3, the
+ * way NIST's ea_non_iid does it with bits_per_symbol N):
+ *  - the samples are mapped onto their alphabet (the k distinct values, in
+ *    order), and k is the predictors' bound P >= 1/k;
+ *  - k == 1: no entropy (h_assessed 0, nothing run);
+ *  - k == 2: the mapped samples are binary and every estimator runs on them
+ *    (no bitstring);
+ *  - k > 2: H_original is the minimum of the seven non-binary estimators on
+ *    the samples, H_bitstring the minimum of all ten on the bits of the
+ *    samples (N bits each, most significant first, unmapped), and
+ *    h_assessed = min(N, H_original, N * H_bitstring).
+ * An estimator not defined on so few samples (QRT_ERANGE, e.g. compression
+ * below 6012 bits) is left out, as NIST's tool leaves it out.
+ */
+typedef struct qrt_sp90b_assessment {
+	unsigned bits;        /**< N, bits per sample */
+	unsigned alphabet;    /**< k: distinct values among the samples */
+	size_t samples;       /**< n */
+	int bitstring;        /**< 1 when H_bitstring was computed (k > 2) */
+	/**
+	 * rc[0][e]: estimator e on the samples, rc[1][e] on the bitstring:
+	 * QRT_OK, QRT_ERANGE (not defined on these samples), or 1 (not run).
+	 */
+	int rc[2][QRT_SP90B_NEST];
+	double h[2][QRT_SP90B_NEST]; /**< [0] per sample, [1] per bit */
+	double h_original;    /**< min over h[0] (N when none ran) */
+	double h_bitstring;   /**< min over h[1], per bit (1 when none ran) */
+	double h_assessed;    /**< min(N, h_original, N * h_bitstring) */
+	int lowest;           /**< the estimator that gave h_assessed, -1 if none */
+	int lowest_bitstring; /**< 1 when that was on the bitstring */
+} qrt_sp90b_assessment;
+
+/**
+ * Scratch for qrt_sp90b_assess(): the worst case over all inputs (large:
+ * the MultiMMC and LZ78Y tables of wide samples). *minimum (if not NULL)
+ * gets the least that qrt_sp90b_assess() accepts; between the two, MultiMMC
+ * and LZ78Y use what there is and QRT_ENOSPC says when the data outgrew it.
+ * 0 for invalid arguments.
+ */
+QRT_API size_t qrt_sp90b_assess_scratch_size(size_t n, unsigned bits,
+					     const qrt_sp90b_assess_opts *opts,
+					     size_t *minimum);
+
+/**
+ * Assesses s[0..n-1] (each below 2^bits, 1 <= bits <= 8) into *a. opts NULL
+ * means every estimator on both. scratch: aligned for uint64_t, at least
+ * the minimum of qrt_sp90b_assess_scratch_size(). Returns 0, QRT_EINVAL
+ * (bad arguments, a sample >= 2^bits), QRT_ENOSPC (scratch below the
+ * minimum, or a MultiMMC/LZ78Y table outgrew it: then rc[][e] says which),
+ * QRT_ERANGE (n < 2).
+ */
+QRT_API int qrt_sp90b_assess(const uint8_t *s, size_t n, unsigned bits,
+			     const qrt_sp90b_assess_opts *opts, void *scratch,
+			     size_t scratch_size, qrt_sp90b_assessment *a);
+
+/* ===================================================================== */
 /* SP 800-90B IID tests, section 5                                       */
 /* ===================================================================== */
 

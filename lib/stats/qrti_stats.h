@@ -42,4 +42,17 @@ static inline double qrti_dbl(double x)
 #define qrti_dbl(x) (x)
 #endif
 
+/* qrt_sp90b_estimate() for an alphabet of kalph values (2 <= kalph <=
+ * 2^bits): the predictors' bound P >= 1/kalph uses it, as NIST's tool uses
+ * the number of distinct values it found (alph_size). qrt_sp90b_estimate()
+ * is this with kalph = 2^bits. */
+int qrti_sp90b_estimate(int est, const uint8_t *s, size_t n, unsigned bits,
+			unsigned kalph, void *scratch, size_t scratch_size, double *h);
+
+/* t-tuple and LRS from one suffix-array analysis of s (valid samples below
+ * 2^bits; scratch of qrt_sp90b_scratch_size(QRT_SP90B_TTUPLE, n, bits)
+ * bytes): each result as qrt_sp90b_estimate() gives it. */
+int qrti_sp90b_tuples(const uint8_t *s, size_t n, unsigned bits, void *scratch,
+		      double *h_tuple, int *rc_tuple, double *h_lrs, int *rc_lrs);
+
 #endif

@@ -245,24 +245,54 @@ static int est_compression(const uint8_t *s, size_t n, double *scratch, double *
 
 /* ---- 6.3.5 t-tuple and 6.3.6 LRS: suffix array -------------------------- */
 /* Prefix-doubling suffix array with counting sorts: O(n log n) worst case
- * (constant data), a few rounds for random data. */
-static uint32_t *suffix_array(const uint8_t *s, uint32_t n, uint32_t *sa,
-			      uint32_t *rk, uint32_t *tmp, uint32_t *cnt)
+ * (constant data), a few rounds for random data. The first round ranks the
+ * suffixes by their first K symbols at once, K symbols of `bits` bits packed
+ * into at most 16 bits (K = 16 for binary data: 4 doubling rounds saved), as
+ * long as the 2^(K bits) (K + 1) keys fit the cnt array (cnt_cap entries).
+ * Key = the K symbols, zeros past the end, times K + 1, plus the symbols
+ * actually there (min(n - i, K)): a suffix that ends sorts before a longer
+ * one with the same start, which is the order a suffix array needs. */
+static uint32_t *suffix_array(const uint8_t *s, uint32_t n, unsigned bits,
+			      size_t cnt_cap, uint32_t *sa, uint32_t *rk,
+			      uint32_t *tmp, uint32_t *cnt)
 {
-	uint32_t i, k, m = 256, p, r;
+	uint32_t i, k, m = 256, p, r, K = 1;
 
-	memset(cnt, 0, 257 * sizeof *cnt);
-	for (i = 0; i < n; i++)
-		cnt[s[i] + 1]++;
-	for (i = 1; i <= 256; i++)
-		cnt[i] += cnt[i - 1];
-	for (i = 0; i < n; i++)
-		sa[cnt[s[i]]++] = i;
-	for (i = 0; i < n; i++)
-		rk[i] = s[i];
+	while ((K + 1) * bits <= 16 &&
+	       ((size_t)1 << ((K + 1) * bits)) * (K + 2) + 1 <= cnt_cap)
+		K++;
+	if (K == 1) {
+		memset(cnt, 0, 257 * sizeof *cnt);
+		for (i = 0; i < n; i++)
+			cnt[s[i] + 1]++;
+		for (i = 1; i <= 256; i++)
+			cnt[i] += cnt[i - 1];
+		for (i = 0; i < n; i++)
+			sa[cnt[s[i]]++] = i;
+		for (i = 0; i < n; i++)
+			rk[i] = s[i];
+	} else {
+		uint32_t P = 0, mask = (uint32_t)(((uint64_t)1 << (K * bits)) - 1u);
+		m = (uint32_t)(((size_t)1 << (K * bits)) * (K + 1));
+		/* P: the K symbols from i, rolled in from the right */
+		for (i = 0; i < K; i++)
+			P = (P << bits) | (i < n ? s[i] : 0u);
+		for (i = 0; i < n; i++) {
+			uint32_t have = n - i < K ? n - i : K;
+			rk[i] = (P & mask) * (K + 1) + have;
+			P = (P << bits) | (i + K < n ? s[i + K] : 0u);
+		}
+		memset(cnt, 0, (m + 1) * sizeof *cnt);
+		for (i = 0; i < n; i++)
+			cnt[rk[i] + 1]++;
+		for (i = 1; i <= m; i++)
+			cnt[i] += cnt[i - 1];
+		for (i = 0; i < n; i++)
+			sa[cnt[rk[i]]++] = i;
+	}
 	if (n == 1)
 		return rk;
-	for (k = 1;; k <<= 1) {
+	for (k = K;; k <<= 1) {
 		uint32_t *t;
 		p = 0;
 		for (i = n - (k < n ? k : n); i < n; i++)
@@ -309,16 +339,16 @@ static size_t tuple_scratch(size_t n)
 	return (size_t)8 * (n + 1) + (size_t)4 * (4 * (size_t)n + 260);
 }
 
-static int tuple_analyse(const uint8_t *s, size_t n, void *scratch, struct tuple_work *w)
+static int tuple_analyse(const uint8_t *s, size_t n, unsigned bits, void *scratch,
+			 struct tuple_work *w)
 {
 	uint64_t *pairs = scratch;
 	uint32_t *A = (uint32_t *)(pairs + n + 1);
 	uint32_t *B = A + n, *C = B + n, *cnt = C + n, *best;
 	uint32_t *sa = A, *rk, *lcp, *stack, i, h, top, nn = (uint32_t)n;
 
-	rk = suffix_array(s, nn, sa, B, C, cnt);
+	rk = suffix_array(s, nn, bits, n + 260, sa, B, C, cnt);
 	lcp = rk == B ? C : B;
-
 	/* Kasai: lcp[r] = LCP(sa[r-1], sa[r]) */
 	h = 0;
 	for (i = 0; i < nn; i++) {
@@ -383,38 +413,45 @@ static void tuple_cumulate(struct tuple_work *w, size_t n)
 	}
 }
 
-static int est_tuple(const uint8_t *s, size_t n, void *scratch, int lrs, double *h)
+/* t-tuple (lrs == 0) or LRS (lrs == 1) from the cumulated counts. */
+static int tuple_eval(const struct tuple_work *w, size_t n, int lrs, double *h)
 {
-	struct tuple_work w;
 	uint32_t t, tmax;
 	double pmax = 0.0;
 
-	tuple_analyse(s, n, scratch, &w);
-	tuple_cumulate(&w, n);
 	/* Q[t] for t > maxlcp is 1 (every tuple unique) */
-	if (w.maxlcp < 1 || w.best[1] < 35)
+	if (w->maxlcp < 1 || w->best[1] < 35)
 		return QRT_ERANGE;
-	for (tmax = 1; tmax + 1 <= w.maxlcp && w.best[tmax + 1] >= 35; tmax++)
+	for (tmax = 1; tmax + 1 <= w->maxlcp && w->best[tmax + 1] >= 35; tmax++)
 		;
 	if (!lrs) {
 		for (t = 1; t <= tmax; t++) {
-			double p = pow((double)w.best[t] / (double)(n - t + 1), 1.0 / t);
+			double p = pow((double)w->best[t] / (double)(n - t + 1), 1.0 / t);
 			if (p > pmax)
 				pmax = p;
 		}
 	} else {
-		uint32_t u = tmax + 1, nu = w.maxlcp;
+		uint32_t u = tmax + 1, nu = w->maxlcp;
 		if (u > nu)
 			return QRT_ERANGE;
 		for (t = u; t <= nu; t++) {
 			double m = (double)(n - t + 1);
-			double p = pow((double)w.pairs[t] / (m * (m - 1.0) / 2.0), 1.0 / t);
+			double p = pow((double)w->pairs[t] / (m * (m - 1.0) / 2.0), 1.0 / t);
 			if (p > pmax)
 				pmax = p;
 		}
 	}
 	*h = -log2(upper_bound(pmax, (double)n));
 	return QRT_OK;
+}
+
+static int est_tuple(const uint8_t *s, size_t n, unsigned bits, void *scratch, int lrs,
+		     double *h)
+{
+	struct tuple_work w;
+	tuple_analyse(s, n, bits, scratch, &w);
+	tuple_cumulate(&w, n);
+	return tuple_eval(&w, n, lrs, h);
 }
 
 /* ---- predictors: 6.3.7 - 6.3.10 ----------------------------------------- */
@@ -461,7 +498,8 @@ static inline void tally(struct pred_tally *t, int hit)
 	}
 }
 
-static double pred_entropy(const struct pred_tally *t, unsigned bits)
+/* k: the alphabet size (NIST's alph_size); 1/k is the floor of P. */
+static double pred_entropy(const struct pred_tally *t, unsigned k)
 {
 	double N = (double)t->N, pg, pl, p;
 	pg = (double)t->C / N;
@@ -471,8 +509,8 @@ static double pred_entropy(const struct pred_tally *t, unsigned bits)
 		pg = upper_bound(pg, N);
 	pl = qrt_sp90b_plocal(t->N, t->longest + 1);
 	p = pg > pl ? pg : pl;
-	if (p < 1.0 / (double)(1u << bits))
-		p = 1.0 / (double)(1u << bits);
+	if (p < 1.0 / (double)k)
+		p = 1.0 / (double)k;
 	return -log2(p);
 }
 
@@ -483,7 +521,8 @@ struct mcw_win {
 	int mode;
 };
 
-static int est_multimcw(const uint8_t *s, size_t n, unsigned bits, void *scratch, double *h)
+static int est_multimcw(const uint8_t *s, size_t n, unsigned bits, unsigned kalph,
+			void *scratch, double *h)
 {
 	static const uint32_t wl[4] = { 63, 255, 1023, 4095 };
 	struct mcw_win *W = scratch;
@@ -534,14 +573,14 @@ static int est_multimcw(const uint8_t *s, size_t n, unsigned bits, void *scratch
 					winner = j;
 			}
 	}
-	*h = pred_entropy(&t, bits);
+	*h = pred_entropy(&t, kalph);
 	return QRT_OK;
 }
 
 /* 6.3.8: lags 1..128. */
-static int est_lag(const uint8_t *s, size_t n, unsigned bits, void *scratch, double *h)
+static int est_lag(const uint8_t *s, size_t n, unsigned kalph, void *scratch, double *h)
 {
-	uint64_t *score = scratch;
+	uint64_t *score = scratch, wscore = 0;
 	struct pred_tally t = { 0, 0, 0, 0 };
 	size_t i, d, dmax;
 	size_t winner = 1;
@@ -553,14 +592,19 @@ static int est_lag(const uint8_t *s, size_t n, unsigned bits, void *scratch, dou
 		uint8_t x = s[i];
 		dmax = i < 128 ? i : 128;
 		tally(&t, winner <= i && s[i - winner] == x);
-		for (d = 1; d <= dmax; d++)
-			if (s[i - d] == x) {
-				score[d]++;
-				if (score[d] >= score[winner])
-					winner = d;
-			}
+		/* score[d]++ on a hit, and the winner moves to d when its score
+		 * reaches the winner's (wscore is the winner's score), written
+		 * without branches: the hits of random data are unpredictable */
+		for (d = 1; d <= dmax; d++) {
+			unsigned hit = s[i - d] == x;
+			uint64_t sd = score[d] + hit;
+			int take = hit & (sd >= wscore);
+			score[d] = sd;
+			winner = take ? d : winner;
+			wscore = take ? sd : wscore;
+		}
 	}
-	*h = pred_entropy(&t, bits);
+	*h = pred_entropy(&t, kalph);
 	return QRT_OK;
 }
 
@@ -677,7 +721,7 @@ static size_t mmc_entries(size_t n)
 
 /* Contexts ending at i-2 (learning at step i) are the ones ending at i-1
  * at step i-1 (prediction): their hashes and entries carry over. */
-static int est_multimmc(const uint8_t *s, size_t n, unsigned bits, void *scratch,
+static int est_multimmc(const uint8_t *s, size_t n, unsigned kalph, void *scratch,
 			size_t size, double *h)
 {
 	struct ctab T;
@@ -741,7 +785,7 @@ static int est_multimmc(const uint8_t *s, size_t n, unsigned bits, void *scratch
 		memcpy(hprev, hcur, sizeof hcur);
 		memcpy(cprev, ccur, sizeof ccur);
 	}
-	*h = pred_entropy(&t, bits);
+	*h = pred_entropy(&t, kalph);
 	return QRT_OK;
 }
 
@@ -754,7 +798,7 @@ static size_t lz_entries(size_t n, unsigned bits)
 	return LZ_MAXDICT + (pairs < lim ? pairs : lim);
 }
 
-static int est_lz78y(const uint8_t *s, size_t n, unsigned bits, void *scratch,
+static int est_lz78y(const uint8_t *s, size_t n, unsigned kalph, void *scratch,
 		     size_t size, double *h)
 {
 	struct ctab T;
@@ -811,7 +855,111 @@ static int est_lz78y(const uint8_t *s, size_t n, unsigned bits, void *scratch,
 		memcpy(hprev, hcur, sizeof hcur);
 		memcpy(cprev, ccur, sizeof ccur);
 	}
-	*h = pred_entropy(&t, bits);
+	*h = pred_entropy(&t, kalph);
+	return QRT_OK;
+}
+
+/* ---- MultiMMC and LZ78Y on binary data: direct-indexed tables --------- */
+/* For bits == 1 a context of length d (<= 16) is a d-bit number, so the
+ * counts of every context and next bit fit a direct table: cnt[base(d) +
+ * 2 ctx + y], base(d) = 2^(d+1) - 4, 2^18 - 4 entries in all. A context
+ * exists when one of its two counts is non-zero (the hashed tables create a
+ * context only together with a count), and its prediction is the larger
+ * count, ties to 1, which is what the hashed tables' running argmax gives:
+ * the same numbers, at a fraction of the time (qrt_sp90b_estimate() takes
+ * this path when the scratch holds BIN_TABLE_BYTES). */
+#define BIN_BASE(d) (((size_t)1 << ((d) + 1)) - 4u)
+#define BIN_TABLE_BYTES (BIN_BASE(17) * sizeof(uint32_t))
+
+static int est_multimmc_bin(const uint8_t *s, size_t n, void *scratch, double *h)
+{
+	uint32_t *cnt = scratch, H = 0;
+	uint64_t score[MMC_D + 1], wscore = 0;
+	uint32_t entries[MMC_D + 1];
+	struct pred_tally t = { 0, 0, 0, 0 };
+	size_t i;
+	unsigned d, winner = 1;
+
+	if (n < 64)
+		return QRT_ERANGE;
+	memset(cnt, 0, BIN_TABLE_BYTES);
+	memset(score, 0, sizeof score);
+	memset(entries, 0, sizeof entries);
+	H = s[0];
+	for (i = 2; i < n; i++) {
+		unsigned y = s[i - 1], dl = i - 1 < MMC_D ? (unsigned)(i - 1) : MMC_D;
+		unsigned dp = i < MMC_D ? (unsigned)i : MMC_D;
+		int pred[MMC_D + 1];
+		/* H: s[i-2] in bit 0, s[i-3] in bit 1, ...: learn the contexts
+		 * ending at i-2 followed by y = s[i-1] */
+		for (d = 1; d <= dl; d++) {
+			uint32_t *c = cnt + BIN_BASE(d) + 2u * (H & ((1u << d) - 1u)) + y;
+			if (*c == 0) {
+				if (entries[d] >= MMC_MAXENTRIES)
+					continue;
+				entries[d]++;
+			}
+			++*c;
+		}
+		H = (H << 1) | y; /* now ends at i-1: predict s[i] */
+		for (d = 1; d <= dp; d++) {
+			const uint32_t *c = cnt + BIN_BASE(d) + 2u * (H & ((1u << d) - 1u));
+			pred[d] = (c[0] | c[1]) ? (c[1] >= c[0]) : -1;
+		}
+		for (; d <= MMC_D; d++)
+			pred[d] = -1;
+		tally(&t, pred[winner] == s[i]);
+		for (d = 1; d <= MMC_D; d++) {
+			int take = pred[d] == s[i];
+			score[d] += (unsigned)take;
+			take &= score[d] >= wscore;
+			winner = take ? d : winner;
+			wscore = take ? score[d] : wscore;
+		}
+	}
+	*h = pred_entropy(&t, 2);
+	return QRT_OK;
+}
+
+static int est_lz78y_bin(const uint8_t *s, size_t n, void *scratch, double *h)
+{
+	uint32_t *cnt = scratch, H = 0;
+	struct pred_tally t = { 0, 0, 0, 0 };
+	size_t i, dict = 0;
+	unsigned j;
+
+	if (n < 64)
+		return QRT_ERANGE;
+	memset(cnt, 0, BIN_TABLE_BYTES);
+	for (i = 0; i < LZ_B; i++)
+		H = (H << 1) | s[i]; /* ends at B-1 */
+	for (i = LZ_B + 1; i < n; i++) {
+		int prediction = -1;
+		uint32_t maxcount = 0;
+		unsigned y = s[i - 1];
+		/* learn: contexts ending at i-2 (H), next value s[i-1] */
+		for (j = LZ_B; j >= 1; j--) {
+			uint32_t *c = cnt + BIN_BASE(j) + 2u * (H & ((1u << j) - 1u));
+			if ((c[0] | c[1]) == 0) {
+				if (dict >= LZ_MAXDICT)
+					continue;
+				dict++;
+			}
+			c[y]++;
+		}
+		H = (H << 1) | y;
+		/* predict: the strictly larger count wins, longer contexts first */
+		for (j = LZ_B; j >= 1; j--) {
+			const uint32_t *c = cnt + BIN_BASE(j) + 2u * (H & ((1u << j) - 1u));
+			uint32_t m = c[1] >= c[0] ? c[1] : c[0];
+			if (m > maxcount) {
+				maxcount = m;
+				prediction = c[1] >= c[0];
+			}
+		}
+		tally(&t, prediction == s[i]);
+	}
+	*h = pred_entropy(&t, 2);
 	return QRT_OK;
 }
 
@@ -840,17 +988,37 @@ size_t qrt_sp90b_scratch_size(int est, size_t n, unsigned bits)
 	case QRT_SP90B_LAG:
 		return 129 * sizeof(uint64_t);
 	case QRT_SP90B_MULTI_MMC:
-		return ctab_bytes(mmc_entries(n));
+		return bits == 1 ? BIN_TABLE_BYTES : ctab_bytes(mmc_entries(n));
 	case QRT_SP90B_LZ78Y:
-		return ctab_bytes(lz_entries(n, bits));
+		return bits == 1 ? BIN_TABLE_BYTES : ctab_bytes(lz_entries(n, bits));
 	default:
 		return 0;
 	}
 }
 
-/* see qrt/stats.h */
-int qrt_sp90b_estimate(int est, const uint8_t *s, size_t n, unsigned bits,
-		       void *scratch, size_t scratch_size, double *h)
+/* see qrti_stats.h */
+int qrti_sp90b_tuples(const uint8_t *s, size_t n, unsigned bits, void *scratch,
+		      double *h_tuple, int *rc_tuple, double *h_lrs, int *rc_lrs)
+{
+	struct tuple_work w;
+	if (n < 2 || n > UINT32_MAX - 1024) {
+		*rc_tuple = *rc_lrs = QRT_ERANGE;
+		return QRT_OK;
+	}
+	tuple_analyse(s, n, bits, scratch, &w);
+	tuple_cumulate(&w, n);
+	*rc_tuple = tuple_eval(&w, n, 0, h_tuple);
+	*rc_lrs = tuple_eval(&w, n, 1, h_lrs);
+	if (*rc_tuple == QRT_OK)
+		*h_tuple = clamp_h(*h_tuple, bits);
+	if (*rc_lrs == QRT_OK)
+		*h_lrs = clamp_h(*h_lrs, bits);
+	return QRT_OK;
+}
+
+/* see qrti_stats.h */
+int qrti_sp90b_estimate(int est, const uint8_t *s, size_t n, unsigned bits,
+			unsigned kalph, void *scratch, size_t scratch_size, double *h)
 {
 	size_t need, i;
 	int rc;
@@ -862,6 +1030,8 @@ int qrt_sp90b_estimate(int est, const uint8_t *s, size_t n, unsigned bits,
 	if (qrt_sp90b_binary_only(est) && bits != 1)
 		return QRT_EINVAL;
 	lim = 1u << bits;
+	if (kalph < 2 || kalph > lim)
+		return QRT_EINVAL;
 	for (i = 0; i < n; i++)
 		if (s[i] >= lim)
 			return QRT_EINVAL;
@@ -877,18 +1047,30 @@ int qrt_sp90b_estimate(int est, const uint8_t *s, size_t n, unsigned bits,
 	case QRT_SP90B_COLLISION: rc = est_collision(s, n, h); break;
 	case QRT_SP90B_MARKOV: rc = est_markov(s, n, h); break;
 	case QRT_SP90B_COMPRESSION: rc = est_compression(s, n, scratch, h); break;
-	case QRT_SP90B_TTUPLE: rc = est_tuple(s, n, scratch, 0, h); break;
-	case QRT_SP90B_LRS: rc = est_tuple(s, n, scratch, 1, h); break;
-	case QRT_SP90B_MULTI_MCW: rc = est_multimcw(s, n, bits, scratch, h); break;
-	case QRT_SP90B_LAG: rc = est_lag(s, n, bits, scratch, h); break;
+	case QRT_SP90B_TTUPLE: rc = est_tuple(s, n, bits, scratch, 0, h); break;
+	case QRT_SP90B_LRS: rc = est_tuple(s, n, bits, scratch, 1, h); break;
+	case QRT_SP90B_MULTI_MCW: rc = est_multimcw(s, n, bits, kalph, scratch, h); break;
+	case QRT_SP90B_LAG: rc = est_lag(s, n, kalph, scratch, h); break;
 	case QRT_SP90B_MULTI_MMC:
-		rc = est_multimmc(s, n, bits, scratch, need, h);
+		rc = bits == 1 && need >= BIN_TABLE_BYTES
+			     ? est_multimmc_bin(s, n, scratch, h)
+			     : est_multimmc(s, n, kalph, scratch, need, h);
 		break;
 	default:
-		rc = est_lz78y(s, n, bits, scratch, need, h);
+		rc = bits == 1 && need >= BIN_TABLE_BYTES
+			     ? est_lz78y_bin(s, n, scratch, h)
+			     : est_lz78y(s, n, kalph, scratch, need, h);
 		break;
 	}
 	if (rc == QRT_OK)
 		*h = clamp_h(*h, bits);
 	return rc;
+}
+
+/* see qrt/stats.h */
+int qrt_sp90b_estimate(int est, const uint8_t *s, size_t n, unsigned bits,
+		       void *scratch, size_t scratch_size, double *h)
+{
+	return qrti_sp90b_estimate(est, s, n, bits, bits >= 1 && bits <= 8 ? 1u << bits : 0u,
+				   scratch, scratch_size, h);
 }
