@@ -282,7 +282,12 @@ static long fake_read(void *user, int fd, void *buf, size_t n)
 	if (d->good >= 0 && (long)n > d->good - d->delivered)
 		n = (size_t)(d->good - d->delivered);
 	for (i = 0; i < n; i++) {
+		/* SplitMix64 of the position: a Weyl sequence alone (k times the
+		 * golden ratio) steps by nearly the same amount each byte, which
+		 * the predictor test rightly refuses */
 		uint64_t z = (uint64_t)(d->delivered + (long)i + 1) * UINT64_C(0x9E3779B97F4A7C15);
+		z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
+		z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
 		b[i] = (unsigned char)(z >> 56);
 	}
 	d->delivered += (long)n;

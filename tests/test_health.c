@@ -102,6 +102,17 @@ static void init_rejects(void **state)
 
 /* ---- the tests themselves ------------------------------------------------ */
 
+/* Well-mixed values below `mod` (SplitMix64 of i): no predictor sees a
+ * pattern in them, unlike a counter such as i % 97, which the predictor
+ * test (rightly) catches. */
+static uint64_t mixed(uint64_t i, uint64_t mod)
+{
+	uint64_t z = (i + 1u) * UINT64_C(0x9E3779B97F4A7C15);
+	z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
+	z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
+	return (z ^ (z >> 31)) % mod;
+}
+
 /* C-1 repeats pass, the C-th alarms exactly there. */
 static void rct_fires_at_cutoff(void **state)
 {
@@ -111,7 +122,7 @@ static void rct_fires_at_cutoff(void **state)
 	(void)state;
 	assert_int_equal(qrt_health_init(&h, 8, 2000, 30), 0); /* C = 16 */
 	for (i = 0; i < 64; i++)
-		s[i] = i;
+		s[i] = 8 + mixed(i, 248); /* never 7 */
 	for (i = 10; i < 10 + 15; i++)
 		s[i] = 7;
 	assert_int_equal(qrt_health_feed(&h, s, 64, &used), QRT_HEALTH_OK);
@@ -147,7 +158,7 @@ static void apt_fires_at_cutoff(void **state)
 			s[i] = 200;
 			placed++;
 		} else {
-			s[i] = i % 97; /* never 200 */
+			s[i] = mixed(i, 199); /* never 200 */
 		}
 	}
 	assert_int_equal(qrt_health_feed(&h, s, 1024, &used), QRT_HEALTH_OK);
@@ -157,7 +168,7 @@ static void apt_fires_at_cutoff(void **state)
 			s[i] = 200;
 			placed++;
 		} else {
-			s[i] = i % 97;
+			s[i] = mixed(i, 199);
 		}
 	}
 	assert_int_equal(qrt_health_feed(&h, s, 1024, &used), QRT_HEALTH_APT);
@@ -165,9 +176,206 @@ static void apt_fires_at_cutoff(void **state)
 	/* the same count spread over two windows never alarms */
 	assert_int_equal(qrt_health_init(&h, 8, 4000, 30), 0);
 	for (i = 0; i < 1024; i++)
-		s[i] = (i < 2 * (C - 1) && i % 2 == 0) ? 200 : i % 97;
+		s[i] = (i < 2 * (C - 1) && i % 2 == 0) ? 200 : mixed(i, 199);
 	assert_int_equal(qrt_health_feed(&h, s, 1024, &used), QRT_HEALTH_OK);
 	assert_int_equal(qrt_health_feed(&h, s, 1024, &used), QRT_HEALTH_OK);
+}
+
+/* ---- the predictor test ------------------------------------------------------ */
+
+static void predict_cutoffs(void **state)
+{
+	uint32_t r, c;
+	(void)state;
+	/* R = ceil((15 + 30) / H) */
+	assert_int_equal(qrt_health_predict_cutoffs(4000, 30, &r, &c), 0);
+	assert_int_equal(r, 12);
+	assert_int_equal(qrt_health_predict_cutoffs(500, 30, &r, &c), 0);
+	assert_int_equal(r, 90);
+	assert_int_equal(qrt_health_predict_cutoffs(11, 30, &r, &c), 0);
+	assert_int_equal(r, 4091); /* the lowest claim caught within 4096 */
+	/* C: one right guess of a 64-bit value at 48 bits is too many
+	 * (4096 * 2^-48 < 2^-33); at 32 bits two are */
+	assert_int_equal(qrt_health_predict_cutoffs(48000, 30, &r, &c), 0);
+	assert_int_equal(r, 1);
+	assert_int_equal(c, 1);
+	assert_int_equal(qrt_health_predict_cutoffs(32000, 30, &r, &c), 0);
+	assert_int_equal(r, 2);
+	assert_int_equal(c, 2);
+	/* 1 millibit: even 4096 of 4096 right is likelier than 2^-33 */
+	assert_int_equal(qrt_health_predict_cutoffs(1, 30, &r, &c), 0);
+	assert_int_equal(c, QRT_HEALTH_PREDICT_WINDOW + 1);
+	assert_int_equal(qrt_health_predict_cutoffs(0, 30, &r, &c), QRT_EINVAL);
+	assert_int_equal(qrt_health_predict_cutoffs(64001, 30, &r, &c), QRT_EINVAL);
+	assert_int_equal(qrt_health_predict_cutoffs(1000, 0, &r, &c), QRT_EINVAL);
+	assert_int_equal(qrt_health_predict_cutoffs(1000, 61, &r, &c), QRT_EINVAL);
+	assert_int_equal(qrt_health_predict_cutoffs(1000, 30, NULL, &c), QRT_EINVAL);
+	assert_string_equal(qrt_health_predictor_name(QRT_PREDICT_STEP), "step");
+	assert_null(qrt_health_predictor_name(3));
+}
+
+/* The patterns the RCT and APT never see (issue 12), each caught by the
+ * predictor test within 4096 samples at its claim; then, fed on, every
+ * alarm is the predictor test's. */
+enum { PAT_MOD9, PAT_COUNTER, PAT_ALTERNATE, PAT_PERIOD3, PAT_PERIOD3_REPEAT };
+
+static uint64_t pattern(int kind, uint64_t i)
+{
+	static const uint64_t p3[3] = { 0x21, 0x9C, 0x47 }, p3r[3] = { 0x5A, 0x5A, 0xC3 };
+	switch (kind) {
+	case PAT_MOD9: return i % 9;
+	case PAT_COUNTER: return i & 255u;
+	case PAT_ALTERNATE: return i & 1u ? 0xFF : 0x00;
+	case PAT_PERIOD3: return p3[i % 3];
+	default: return p3r[i % 3];
+	}
+}
+
+static size_t first_alarm(int kind, uint32_t h_milli, int *alarm, uint32_t *which)
+{
+	static uint64_t s[QRT_HEALTH_PREDICT_WINDOW];
+	qrt_health h;
+	size_t i, used = 0;
+	assert_int_equal(qrt_health_init(&h, 8, h_milli, 30), 0);
+	for (i = 0; i < QRT_HEALTH_PREDICT_WINDOW; i++)
+		s[i] = pattern(kind, i);
+	*alarm = qrt_health_feed(&h, s, QRT_HEALTH_PREDICT_WINDOW, &used);
+	*which = h.pred_alarm;
+	return used;
+}
+
+static void predict_catches_patterns(void **state)
+{
+	static const struct { int kind; uint32_t h; uint32_t pred; } cases[] = {
+		{ PAT_MOD9, 4000, QRT_PREDICT_SUCCESSOR },
+		{ PAT_ALTERNATE, 500, QRT_PREDICT_SUCCESSOR },
+		{ PAT_PERIOD3, 2000, QRT_PREDICT_SUCCESSOR },
+		{ PAT_PERIOD3_REPEAT, 2000, QRT_PREDICT_PAIR },
+	};
+	static const uint32_t counter_claims[] = { 8000, 6000, 4000, 2000, 1000, 500,
+						   100, 20, 12, 11 };
+	size_t k, used;
+	int alarm;
+	uint32_t which;
+	(void)state;
+	for (k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+		used = first_alarm(cases[k].kind, cases[k].h, &alarm, &which);
+		assert_int_equal(alarm, QRT_HEALTH_PREDICT);
+		assert_int_equal(which, cases[k].pred);
+		assert_true(used <= QRT_HEALTH_PREDICT_WINDOW);
+	}
+	/* a byte counter, down to 11 millibits (R = 4091) */
+	for (k = 0; k < sizeof counter_claims / sizeof counter_claims[0]; k++) {
+		uint32_t r, c;
+		qrt_health_predict_cutoffs(counter_claims[k], 30, &r, &c);
+		used = first_alarm(PAT_COUNTER, counter_claims[k], &alarm, &which);
+		assert_int_equal(alarm, QRT_HEALTH_PREDICT);
+		assert_int_equal(which, QRT_PREDICT_STEP);
+		assert_int_equal(used, r + 2); /* two samples before the first guess */
+	}
+	/* at 10 millibits the run is too long (R = 4500) but the count (4095
+	 * right of 4096, C = 4095) alarms at the window's last sample; at 9
+	 * (C = 4096) nothing can in 4096 samples (the guess of sample 1 from
+	 * two zeros is wrong), and no test at this false-alarm rate could
+	 * below about 7.3 millibits, where a legitimate source produces any
+	 * given 4096 samples with probability 2^-30 */
+	used = first_alarm(PAT_COUNTER, 10, &alarm, &which);
+	assert_int_equal(alarm, QRT_HEALTH_PREDICT);
+	assert_int_equal(which, QRT_PREDICT_STEP | QRT_PREDICT_COUNT_FLAG);
+	assert_int_equal(used, QRT_HEALTH_PREDICT_WINDOW);
+	used = first_alarm(PAT_COUNTER, 9, &alarm, &which);
+	assert_int_equal(alarm, QRT_HEALTH_OK);
+	/* fed on (10^5 samples), the RCT and APT stay silent on all five */
+	for (k = 0; k < 5; k++) {
+		static const uint32_t claims[5] = { 4000, 1000, 500, 2000, 2000 };
+		static uint64_t s[1000];
+		qrt_health h;
+		size_t i, j, alarms = 0;
+		assert_int_equal(qrt_health_init(&h, 8, claims[k], 30), 0);
+		for (j = 0; j < 100; j++) {
+			size_t off = 0;
+			for (i = 0; i < 1000; i++)
+				s[i] = pattern((int)k, j * 1000 + i);
+			while (off < 1000) {
+				alarm = qrt_health_feed(&h, s + off, 1000 - off, &used);
+				off += used;
+				if (alarm != QRT_HEALTH_OK) {
+					assert_int_equal(alarm, QRT_HEALTH_PREDICT);
+					alarms++;
+				}
+			}
+		}
+		assert_true(alarms > 0);
+	}
+}
+
+/* A run of R - 1 right guesses passes, R alarms at exactly that sample:
+ * an arithmetic progression inside values the predictors never saw. */
+static void predict_fires_at_run_cutoff(void **state)
+{
+	uint64_t s[64];
+	qrt_health h;
+	size_t used, i, L;
+	(void)state;
+	for (L = 13; L <= 14; L++) {
+		assert_int_equal(qrt_health_init(&h, 8, 4000, 30), 0); /* R = 12 */
+		assert_int_equal(h.pred_run_cutoff, 12);
+		for (i = 0; i < 20; i++)
+			s[i] = 100 + mixed(i, 100);
+		for (i = 0; i < L; i++)
+			s[20 + i] = 10 + 3 * i; /* the step predictor is right from the 3rd */
+		for (i = 20 + L; i < 64; i++)
+			s[i] = 100 + mixed(i, 100);
+		if (L == 13) {
+			assert_int_equal(qrt_health_feed(&h, s, 64, &used), QRT_HEALTH_OK);
+		} else {
+			assert_int_equal(qrt_health_feed(&h, s, 64, &used), QRT_HEALTH_PREDICT);
+			assert_int_equal(used, 20 + 14);
+			assert_int_equal(h.pred_alarm, QRT_PREDICT_STEP);
+		}
+	}
+}
+
+/* Right often but never for long: the count, not the run, alarms. A
+ * 16-value cycle with every 8th sample replaced: the successor is right 6
+ * times in 8, runs of at most 6, far below R = 45 at 1 bit, and the count
+ * passes C = 2252 within the first window. */
+static void predict_count_alarm(void **state)
+{
+	static uint64_t s[QRT_HEALTH_PREDICT_WINDOW];
+	qrt_health h;
+	size_t used, i;
+	(void)state;
+	assert_int_equal(qrt_health_init(&h, 8, 1000, 30), 0);
+	assert_int_equal(h.pred_run_cutoff, 45);
+	assert_int_equal(h.pred_count_cutoff, 2252);
+	for (i = 0; i < QRT_HEALTH_PREDICT_WINDOW; i++)
+		s[i] = i % 8 == 0 ? 200 + mixed(i, 56) : (i % 16) * 11;
+	assert_int_equal(qrt_health_feed(&h, s, QRT_HEALTH_PREDICT_WINDOW, &used),
+			 QRT_HEALTH_PREDICT);
+	assert_true(h.pred_alarm & QRT_PREDICT_COUNT_FLAG);
+	assert_true(used < QRT_HEALTH_PREDICT_WINDOW);
+}
+
+/* Well-mixed data at full claims: no alarm in 10^5 samples (8-bit at 8
+ * bits, 64-bit at 32 bits; make entropy-health-bench runs 10^9 of the real
+ * RDRAND and OS generator). */
+static void predict_quiet_on_random(void **state)
+{
+	static uint64_t s[1000];
+	qrt_health h8, h64;
+	size_t i, j, used;
+	(void)state;
+	assert_int_equal(qrt_health_init(&h8, 8, 8000, 30), 0);
+	assert_int_equal(qrt_health_init(&h64, 64, 32000, 30), 0);
+	for (j = 0; j < 100; j++) {
+		for (i = 0; i < 1000; i++)
+			s[i] = mixed(j * 1000 + i, 256);
+		assert_int_equal(qrt_health_feed(&h8, s, 1000, &used), QRT_HEALTH_OK);
+		for (i = 0; i < 1000; i++)
+			s[i] = mixed(j * 1000 + i, UINT64_MAX) * 2 + 1; /* odd: never 0 or all ones */
+		assert_int_equal(qrt_health_feed(&h64, s, 1000, &used), QRT_HEALTH_OK);
+	}
 }
 
 /* ---- the source wrapper ---------------------------------------------------- */
@@ -283,6 +491,25 @@ static void stuck_midstream(void **state)
 
 /* A short glitch: intermittent, then after a clean start-up test the source
  * delivers again, starting after the re-test's 1024 discarded samples. */
+/* A counter passes the RCT and APT; the predictor test sees it in the
+ * wrapper as any other alarm: intermittent, then permanent in the re-test. */
+static void counter_midstream(void **state)
+{
+	struct mock_config c = cfg8(MOCK_COUNTER, 1024 + 100);
+	qrt_source s;
+	uint64_t raw[256];
+	(void)state;
+	assert_int_equal(open_mock(&s, &c), 0);
+	memset(raw, CANARY, sizeof raw);
+	assert_int_equal(qrt_source_read_raw(&s, raw, N_OF(raw)), QRT_EHEALTH_INTERMITTENT);
+	assert_true(all_zero(raw, sizeof raw));
+	assert_string_equal(s.reason, "mock: predictor test: the step predictor was right 12 "
+				      "times in a row (intermittent; samples discarded)");
+	assert_int_equal(qrt_source_read_raw(&s, raw, N_OF(raw)), QRT_EHEALTH_PERMANENT);
+	assert_non_null(strstr(s.reason, "start-up test (permanent)"));
+	qrt_source_close(&s);
+}
+
 static void glitch_recovers(void **state)
 {
 	struct mock_config c = cfg8(MOCK_GLITCH, 1024 + 50);
@@ -551,10 +778,16 @@ int main(void)
 		cmocka_unit_test(init_rejects),
 		cmocka_unit_test(rct_fires_at_cutoff),
 		cmocka_unit_test(apt_fires_at_cutoff),
+		cmocka_unit_test(predict_cutoffs),
+		cmocka_unit_test(predict_catches_patterns),
+		cmocka_unit_test(predict_fires_at_run_cutoff),
+		cmocka_unit_test(predict_count_alarm),
+		cmocka_unit_test(predict_quiet_on_random),
 		cmocka_unit_test(healthy_raw_and_conditioned),
 		cmocka_unit_test(stuck_at_startup_is_permanent),
 		cmocka_unit_test(allones_is_permanent),
 		cmocka_unit_test(stuck_midstream),
+		cmocka_unit_test(counter_midstream),
 		cmocka_unit_test(glitch_recovers),
 		cmocka_unit_test(conditioned_fault_wipes_all),
 		cmocka_unit_test(eio_is_permanent),

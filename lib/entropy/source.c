@@ -108,22 +108,34 @@ static int fetch(qrt_source *s, uint64_t *buf, size_t n)
 
 static void alarm_reason(qrt_source *s, int alarm, int permanent)
 {
-	set_reason(s, alarm == QRT_HEALTH_RCT
-			      ? "repetition count test: "
-			      : "adaptive proportion test: ");
-	qrti_text_u64(s->reason, sizeof s->reason,
-		      alarm == QRT_HEALTH_RCT ? s->health.rct_cutoff
-					      : s->health.apt_cutoff);
-	qrti_text_cat(s->reason, sizeof s->reason,
-		      alarm == QRT_HEALTH_RCT
-			      ? " identical samples in a row"
-			      : " repeats of one value in a window of ");
-	if (alarm == QRT_HEALTH_APT)
-		qrti_text_u64(s->reason, sizeof s->reason,
-			      s->health.apt_window);
-	qrti_text_cat(s->reason, sizeof s->reason,
-		      permanent ? " during the start-up test (permanent)"
-				: " (intermittent; samples discarded)");
+	char *r = s->reason;
+	size_t cap = sizeof s->reason;
+	if (alarm == QRT_HEALTH_PREDICT) {
+		unsigned k = s->health.pred_alarm & ~QRT_PREDICT_COUNT_FLAG;
+		set_reason(s, "predictor test: the ");
+		qrti_text_cat(r, cap, qrt_health_predictor_name(k));
+		qrti_text_cat(r, cap, " predictor was right ");
+		if (s->health.pred_alarm & QRT_PREDICT_COUNT_FLAG) {
+			qrti_text_u64(r, cap, s->health.pred_count_cutoff);
+			qrti_text_cat(r, cap, " times in a window of ");
+			qrti_text_u64(r, cap, QRT_HEALTH_PREDICT_WINDOW);
+		} else {
+			qrti_text_u64(r, cap, s->health.pred_run_cutoff);
+			qrti_text_cat(r, cap, " times in a row");
+		}
+	} else {
+		set_reason(s, alarm == QRT_HEALTH_RCT ? "repetition count test: "
+						      : "adaptive proportion test: ");
+		qrti_text_u64(r, cap, alarm == QRT_HEALTH_RCT ? s->health.rct_cutoff
+							      : s->health.apt_cutoff);
+		qrti_text_cat(r, cap, alarm == QRT_HEALTH_RCT
+					      ? " identical samples in a row"
+					      : " repeats of one value in a window of ");
+		if (alarm == QRT_HEALTH_APT)
+			qrti_text_u64(r, cap, s->health.apt_window);
+	}
+	qrti_text_cat(r, cap, permanent ? " during the start-up test (permanent)"
+					: " (intermittent; samples discarded)");
 }
 
 /* Start-up test: QRT_HEALTH_STARTUP_SAMPLES samples, all discarded. */

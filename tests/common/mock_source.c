@@ -86,6 +86,9 @@ static int mock_read(void *ctx, uint64_t *samples, size_t n, char *reason,
 				if (k < c->fault_at + c->fault_len)
 					v = 0x5A & mask_of(c->sample_bits);
 				break;
+			case MOCK_COUNTER:
+				v = k & mask_of(c->sample_bits);
+				break;
 			case MOCK_WIDE:
 				if (k == c->fault_at)
 					v |= (uint64_t)1 << c->sample_bits;

@@ -15,7 +15,8 @@ enum mock_fault {
 	MOCK_EIO,      /* the read covering fault_at fails with QRT_EIO */
 	MOCK_EAGAIN,   /* ... fails once with QRT_EAGAIN, then recovers */
 	MOCK_NODEV,    /* ... fails with QRT_ENODEV (unplug) */
-	MOCK_WIDE      /* sample fault_at has a bit above the declared width */
+	MOCK_WIDE,     /* sample fault_at has a bit above the declared width */
+	MOCK_COUNTER   /* a counter (k mod 2^bits) from fault_at on */
 };
 
 struct mock_config {

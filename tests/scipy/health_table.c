@@ -1,7 +1,9 @@
 /* SPDX-License-Identifier: MIT */
 /* Prints the health-test cutoff table computed by lib/entropy/health.c, one line
- * per case: "window h_millibits alpha_log2 apt_cutoff rct_cutoff". Read by
- * tests/scipy/health_cutoffs.py, which recomputes each with SciPy. */
+ * per case: "window h_millibits alpha_log2 apt_cutoff rct_cutoff" for the RCT
+ * and APT, "P h_millibits alpha_log2 run_cutoff count_cutoff" for the
+ * predictor test. Read by tests/scipy/health_cutoffs.py, which recomputes
+ * each with SciPy and exact rational arithmetic. */
 #include <stdio.h>
 
 #include "qrt/health.h"
@@ -29,6 +31,20 @@ int main(void)
 				printf("%u %u %u %u %u\n", w, hs[i], alphas[a],
 				       (unsigned)apt, (unsigned)rct);
 			}
+		}
+	}
+	/* the predictor test, at every claim above and a few near its
+	 * limits (1 millibit; 11, the lowest that catches a counter within
+	 * 4096 samples; wide samples) */
+	for (a = 0; a < sizeof alphas / sizeof alphas[0]; a++) {
+		static const unsigned more[] = { 2, 7, 11, 12, 50, 62, 175, 237 };
+		for (i = 0; i < sizeof hs / sizeof hs[0] + sizeof more / sizeof more[0]; i++) {
+			unsigned h = i < sizeof hs / sizeof hs[0] ? hs[i]
+								  : more[i - sizeof hs / sizeof hs[0]];
+			uint32_t run, count;
+			if (qrt_health_predict_cutoffs(h, alphas[a], &run, &count))
+				return 1;
+			printf("P %u %u %u %u\n", h, alphas[a], (unsigned)run, (unsigned)count);
 		}
 	}
 	return 0;
