@@ -20,7 +20,9 @@
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
 #define CANARY 0xA5
 
-static qrt_source_ctx_word mem[512];
+/* room for every backend's context: the jitter sources hold their start-up
+ * assessment's scratch (about 3.4 MB for jitter-busy) */
+static qrt_source_ctx_word mem[(4u << 20) / sizeof(qrt_source_ctx_word)];
 
 static void skip_because(const char *what, const char *reason)
 {
@@ -504,6 +506,7 @@ static void jitter_timer_refused(void **state)
 			struct qrt_jitter_config c;
 			qrt_source s;
 			memset(&m, 0, sizeof m);
+			memset(&c, 0, sizeof c);
 			m.kind = kind;
 			c.now = mock_now;
 			c.wait = no_wait;
@@ -525,6 +528,7 @@ static void jitter_busy_adapts_to_coarse_clock(void **state)
 	uint64_t raw[64];
 	int rc;
 	(void)state;
+	memset(&c, 0, sizeof c);
 	memset(&m, 0, sizeof m);
 	c.now = coarse_now;
 	c.wait = coarse_wait;
@@ -547,6 +551,69 @@ static void jitter_busy_adapts_to_coarse_clock(void **state)
 	qrt_source_close(&s);
 }
 
+/* The claim the jitter sources settle at open: a clock whose deltas' low
+ * byte is uniform assesses at 3-8 bits on the 1024 start-up samples, so the
+ * claim is a quarter of it (the sleep variant's ceiling of 2 bits does not
+ * bind), or the configured ceiling when that is lower; a clock whose deltas
+ * repeat with period 64 passes the timer test (64 distinct low bytes) but
+ * assesses near 0 and is refused with the numbers. */
+struct pattern_clock {
+	uint64_t t, calls;
+	int kind; /* 0: uniform low bytes; 1: period 64 */
+};
+
+static int pattern_now(void *user, uint64_t *t)
+{
+	struct pattern_clock *m = (struct pattern_clock *)user;
+	uint64_t k = m->calls++, z;
+	if (k % 2 == 1) { /* the end of a delta: advance by the next one */
+		uint64_t i = k / 2;
+		z = (i + 1) * UINT64_C(0x9E3779B97F4A7C15);
+		z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
+		z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
+		z ^= z >> 31;
+		m->t += 1000000u + (m->kind == 0 ? (z & 255u) : 256u + (i % 64u) * 3u);
+	}
+	*t = m->t;
+	return 0;
+}
+
+static void jitter_claim_measured(void **state)
+{
+	struct pattern_clock m;
+	struct qrt_jitter_config c;
+	qrt_source s;
+	int k;
+	(void)state;
+	for (k = 0; k < 3; k++) {
+		memset(&m, 0, sizeof m);
+		memset(&c, 0, sizeof c);
+		c.now = pattern_now;
+		c.wait = no_wait;
+		c.user = &m;
+		m.kind = k == 2;
+		if (k == 1)
+			c.ceiling_millibits = 700;
+		if (k < 2) {
+			if (open_b(&s, &qrt_backend_jitter, &c))
+				fail_msg("%s", qrt_source_reason(&s));
+			assert_int_equal(s.info.assessed_samples, QRT_JITTER_ASSESS_SLEEP);
+			assert_true(s.info.assessed_millibits > 3000 && s.info.assessed_millibits < 8000);
+			assert_true(s.info.assessed_by >= 0);
+			assert_int_equal(s.info.ceiling_millibits, k ? 700 : 2000);
+			assert_int_equal(s.info.h_millibits,
+					 k ? 700 : s.info.assessed_millibits / 4);
+			assert_int_equal(s.samples_per_block,
+					 qrt_condition_samples(s.info.h_millibits));
+		} else {
+			assert_int_equal(open_b(&s, &qrt_backend_jitter, &c), QRT_ENOTSUP);
+			assert_non_null(strstr(qrt_source_reason(&s), "start-up assessment: "));
+			assert_non_null(strstr(qrt_source_reason(&s), "below the floor of 0.030"));
+		}
+		qrt_source_close(&s);
+	}
+}
+
 static void jitter_mock_good_then_stops(void **state)
 {
 	struct clock_model m;
@@ -555,10 +622,12 @@ static void jitter_mock_good_then_stops(void **state)
 	uint64_t raw[64];
 	size_t i;
 	(void)state;
+	memset(&c, 0, sizeof c);
 	memset(&m, 0, sizeof m);
 	m.kind = 4;
-	/* two clock reads per sample: calibration 64, start-up 1024, 64 more */
-	m.stop_after = 2 * (64 + 1024 + 64) + 20;
+	/* two clock reads per sample: calibration 64, the start-up assessment,
+	 * the start-up test 1024, 64 more */
+	m.stop_after = 2 * (64 + QRT_JITTER_ASSESS_SLEEP + 1024 + 64) + 20;
 	c.now = mock_now;
 	c.wait = no_wait;
 	c.user = &m;
@@ -619,6 +688,7 @@ int main(void)
 		cmocka_unit_test(jitter_real),
 		cmocka_unit_test(jitter_timer_refused),
 		cmocka_unit_test(jitter_busy_adapts_to_coarse_clock),
+		cmocka_unit_test(jitter_claim_measured),
 		cmocka_unit_test(jitter_mock_good_then_stops),
 		cmocka_unit_test(os_real),
 		cmocka_unit_test(fwh_hosted_refuses),

@@ -732,7 +732,12 @@ static void pool_combines_and_reports(void **state)
 	assert_int_equal(qrt_pool_read(&p, out, sizeof out), QRT_EINVAL);
 	assert_int_equal(qrt_pool_add(&p, &sa), 0);
 	assert_int_equal(qrt_pool_add(&p, &sb), 0);
+	assert_int_equal(qrt_pool_changes(&p), 0);
 	assert_int_equal(qrt_pool_read(&p, out, sizeof out), 0);
+	/* b left (EIO): reported once */
+	assert_int_equal(qrt_pool_changes(&p), 2);
+	assert_int_equal(qrt_pool_changes(&p), 0);
+	assert_non_null(strstr(qrt_source_reason(p.src[1]), "I/O error"));
 	/* only a delivered: SHA-256("mock\0" || block of a) */
 	assert_int_equal(p.contributed_mask, 1);
 	assert_int_equal(qrt_pool_contributors(&p), 1);
@@ -748,24 +753,62 @@ static void pool_combines_and_reports(void **state)
 	qrt_sha256_update(&h, part, 32);
 	qrt_sha256_final(&h, want);
 	assert_memory_equal(out, want, 32);
-	/* demanding two sources fails without output */
-	p.min_sources = 2;
+	/* demanding two sources fails without output; no new change */
+	assert_int_equal(qrt_pool_set_min(&p, 0), QRT_EINVAL);
+	assert_int_equal(qrt_pool_set_min(&p, QRT_POOL_MAX + 1), QRT_EINVAL);
+	assert_int_equal(qrt_pool_set_min(NULL, 1), QRT_EINVAL);
+	assert_int_equal(qrt_pool_set_min(&p, 2), 0);
 	memset(out, CANARY, sizeof out);
 	assert_int_equal(qrt_pool_read(&p, out, sizeof out), QRT_ENODEV);
 	assert_true(all_zero(out, sizeof out));
-	p.min_sources = 1;
+	assert_int_equal(qrt_pool_changes(&p), 0);
+	assert_int_equal(qrt_pool_set_min(&p, 1), 0);
 	g.x = 1;
 	g.c = 2;
 	assert_int_equal(qrt_pool_seed_mwc(&p, &g), 0);
 	assert_false(g.x == 1 && g.c == 2);
 	assert_true(g.c < QRT_MWC_A);
 	qrt_source_close(&sa);
-	/* no source left: ENODEV, generator unchanged */
+	/* no source left: ENODEV, generator unchanged; a left too */
 	{
 		qrt_mwc before = g;
 		assert_int_equal(qrt_pool_seed_mwc(&p, &g), QRT_ENODEV);
 		assert_memory_equal(&before, &g, sizeof g);
 	}
+	assert_int_equal(qrt_pool_changes(&p), 1);
+	assert_int_equal(qrt_pool_changes(NULL), 0);
+	qrt_source_close(&sb);
+}
+
+/* A glitch in one source: its block fails (intermittent), the next block
+ * re-runs its start-up test and it delivers again; both changes are
+ * reported once, and the blocks between carry the other source alone. */
+static void pool_source_leaves_and_returns(void **state)
+{
+	struct mock_config a = cfg8(MOCK_NONE, 0), b = cfg8(MOCK_GLITCH, 1024 + 100);
+	qrt_source sa, sb;
+	qrt_pool p;
+	uint8_t out[32];
+	(void)state;
+	b.seed = 9;
+	b.fault_len = 9;
+	assert_int_equal(open_mock(&sa, &a), 0);
+	assert_int_equal(qrt_source_open(&sb, &mock_backend, &b, ctx2, sizeof ctx2, 0), 0);
+	qrt_pool_init(&p);
+	assert_int_equal(qrt_pool_add(&p, &sa), 0);
+	assert_int_equal(qrt_pool_add(&p, &sb), 0);
+	assert_int_equal(qrt_pool_read(&p, out, sizeof out), 0); /* b: 80 good samples */
+	assert_int_equal(p.contributed_mask, 3);
+	assert_int_equal(qrt_pool_changes(&p), 0);
+	assert_int_equal(qrt_pool_read(&p, out, sizeof out), 0); /* b: the glitch */
+	assert_int_equal(p.contributed_mask, 1);
+	assert_int_equal(p.status[1], QRT_EHEALTH_INTERMITTENT);
+	assert_int_equal(qrt_pool_changes(&p), 2);
+	assert_int_equal(qrt_pool_read(&p, out, sizeof out), 0); /* b: re-test, back */
+	assert_int_equal(p.contributed_mask, 3);
+	assert_int_equal(qrt_pool_changes(&p), 2);
+	assert_int_equal(qrt_pool_changes(&p), 0);
+	qrt_source_close(&sa);
 	qrt_source_close(&sb);
 }
 
@@ -800,6 +843,7 @@ int main(void)
 		cmocka_unit_test(binary_source),
 		cmocka_unit_test(pack_widths),
 		cmocka_unit_test(pool_combines_and_reports),
+		cmocka_unit_test(pool_source_leaves_and_returns),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -9,12 +9,9 @@
 
 void assess_bytes_init(struct assessment *a)
 {
-	int i;
 	memset(a, 0, sizeof *a);
 	qrt_ent_init(&a->ent_state);
 	qrt_fips_init(&a->fips, QRT_FIPS_RNGTEST);
-	for (i = 0; i < QRT_SP90B_NEST; i++)
-		a->est_rc[i] = 1; /* not run */
 	a->h_min_est = -1;
 	a->ent_rc = QRT_ESTATE;
 }
@@ -39,62 +36,58 @@ void assess_bytes_final(struct assessment *a)
 	a->fips_ok = (double)a->fips.failures <= limit;
 }
 
-int assess_estimators(struct assessment *a, const uint8_t *s, size_t n,
-		      unsigned bits, const struct assess_opts *o)
+static void est_progress(void *user, int est, int on_bits)
 {
-	uint8_t *bitbuf = NULL;
-	int e, rc = 0;
+	const struct assess_opts *o = (const struct assess_opts *)user;
+	progress(o, qrt_sp90b_name(est), (double)(est + on_bits * QRT_SP90B_NEST) /
+					     (2.0 * QRT_SP90B_NEST));
+}
 
+int assess_estimators(struct assessment *a, const uint8_t *s, size_t n,
+		      unsigned bits, const struct assess_opts *o, const char **why)
+{
+	qrt_sp90b_assess_opts ao;
+	size_t minimum, worst, size;
+	void *scr;
+	int rc;
+
+	*why = NULL;
 	if (n > o->max_est_samples)
 		n = o->max_est_samples;
 	a->est_samples = n;
 	a->est_bits = bits;
 	a->h_min = (double)bits;
 	a->h_min_est = -1;
-	if (bits > 1) {
-		bitbuf = malloc(n * bits);
-		if (!bitbuf)
-			return -1;
-		qrt_sp90b_expand_bits(s, n, bits, bitbuf);
+	memset(&ao, 0, sizeof ao);
+	ao.original = ao.bitstring = QRT_SP90B_ALL;
+	ao.progress = est_progress;
+	ao.user = (void *)o;
+	worst = qrt_sp90b_assess_scratch_size(n, bits, &ao, &minimum);
+	if (worst == 0)
+		return 0; /* fewer than 2 samples: nothing to assess */
+	/* MultiMMC and LZ78Y take what there is up to the cap */
+	size = worst < o->mmc_scratch_cap ? worst : o->mmc_scratch_cap;
+	if (size < minimum)
+		size = minimum;
+	scr = malloc(size);
+	if (!scr) {
+		*why = "out of memory for the estimators";
+		return -1;
 	}
-	for (e = 0; e < QRT_SP90B_NEST; e++) {
-		int bin = qrt_sp90b_binary_only(e);
-		const uint8_t *in = bin && bitbuf ? bitbuf : s;
-		size_t nn = bin && bitbuf ? n * bits : n;
-		unsigned b = bin ? 1 : bits;
-		size_t need = qrt_sp90b_scratch_size(e, nn, b);
-		void *scr = NULL;
-		double h = 0.0;
-
-		progress(o, qrt_sp90b_name(e), (double)e / QRT_SP90B_NEST);
-		if ((e == QRT_SP90B_MULTI_MMC || e == QRT_SP90B_LZ78Y) &&
-		    need > o->mmc_scratch_cap)
-			need = o->mmc_scratch_cap;
-		if (need) {
-			scr = malloc(need);
-			if (!scr) {
-				rc = -1;
-				break;
-			}
-		}
-		a->est_rc[e] = qrt_sp90b_estimate(e, in, nn, b, scr, need, &h);
-		free(scr);
-		if (a->est_rc[e] == QRT_OK) {
-			/* a bitwise estimate bounds a sample by bits * h */
-			if (bin && bits > 1)
-				h *= bits;
-			if (h > (double)bits)
-				h = (double)bits;
-			a->est_h[e] = h;
-			if (h < a->h_min || a->h_min_est < 0) {
-				a->h_min = h;
-				a->h_min_est = e;
-			}
-		}
-	}
+	rc = qrt_sp90b_assess(s, n, bits, &ao, scr, size, &a->sp);
+	free(scr);
 	progress(o, NULL, 1.0);
-	free(bitbuf);
-	return rc;
+	if (rc == QRT_ENOSPC) {
+		*why = "MultiMMC/LZ78Y tables outgrew the 128 MiB cap";
+		return -1;
+	}
+	if (rc)
+		return 0;
+	a->est_run = 1;
+	a->h_min = a->sp.h_assessed;
+	a->h_min_est = a->sp.lowest;
+	a->h_min_bits = a->sp.lowest_bitstring;
+	return 0;
 }
 
 int assess_iid(struct assessment *a, const uint8_t *s, size_t n, unsigned bits,

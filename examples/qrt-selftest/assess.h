@@ -17,13 +17,15 @@ struct assessment {
 	qrt_fips fips; /* large: keep assessments static or on the heap */
 	int fips_ok;   /* failures within what an ideal source gives */
 	int skip_ent, skip_fips; /* set after init to run only one battery */
-	/* SP 800-90B estimators on the samples */
+	/* SP 800-90B estimators on the samples and their bits, as NIST's
+	 * ea_non_iid runs them (qrt_sp90b_assess) */
 	size_t est_samples;
 	unsigned est_bits;
-	int est_rc[QRT_SP90B_NEST];
-	double est_h[QRT_SP90B_NEST]; /* per sample of est_bits bits */
-	double h_min;                 /* min over estimators that ran */
-	int h_min_est;                /* which one, -1 if none ran */
+	int est_run;                  /* 1 when the assessment ran */
+	qrt_sp90b_assessment sp;
+	double h_min;                 /* h_assessed */
+	int h_min_est;                /* its estimator, -1 if none ran */
+	int h_min_bits;               /* 1 when that was on the bitstring */
 	/* SP 800-90B section 5 IID tests (only with --iid) */
 	int iid_run;
 	size_t iid_samples;
@@ -44,11 +46,12 @@ void assess_bytes_init(struct assessment *a);
 void assess_bytes_update(struct assessment *a, const uint8_t *p, size_t n);
 void assess_bytes_final(struct assessment *a);
 
-/* Runs the estimators on samples s[0..n-1] of the given width (1..8):
- * the binary-only estimators on the bits of the samples (the result is
- * scaled to per sample, min(bits * h_bit, ...), as NIST's tool does). */
+/* Runs the SP 800-90B assessment on samples s[0..n-1] of the given width
+ * (1..8): H_original, H_bitstring and min(H_original, bits x H_bitstring),
+ * as NIST's tool computes them (qrt_sp90b_assess). 0, or -1 when memory
+ * ran out (*why says for what). */
 int assess_estimators(struct assessment *a, const uint8_t *s, size_t n,
-		      unsigned bits, const struct assess_opts *o);
+		      unsigned bits, const struct assess_opts *o, const char **why);
 
 /* The IID tests: chi-square fit and independence on the samples, and the
  * permutation tests (10,000 shuffles) on the first max_perm of them. */

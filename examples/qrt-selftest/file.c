@@ -81,11 +81,29 @@ int selftest_file(const struct selftest_opts *o)
 		free(head);
 		return a.fips.failures ? 1 : 0; /* rngtest's convention */
 	}
-	if (assess_estimators(&a, head, nhead, 8, &ao) ||
-	    (o->iid && assess_iid(&a, head, nhead, 8, SELFTEST_IID_SAMPLES))) {
-		fprintf(stderr, "qrt-selftest: out of memory for the estimators\n");
-		free(head);
-		return 1;
+	{
+		/* the width: --bits N, the low N bits of each byte as in NIST's
+		 * ea_non_iid, where a wider byte is an error too; default 8 */
+		unsigned used = 0, bits = o->bits ? o->bits : 8;
+		const char *why;
+		size_t i;
+		uint8_t all = 0;
+		for (i = 0; i < nhead; i++)
+			all |= head[i];
+		while (all >> used)
+			used++;
+		if (used > bits) {
+			fprintf(stderr, "qrt-selftest: %s: the data do not fit in %u bits per "
+					"sample (a byte uses bit %u)\n", o->file, bits, used - 1);
+			free(head);
+			return 1;
+		}
+		if (assess_estimators(&a, head, nhead, bits, &ao, &why) ||
+		    (o->iid && assess_iid(&a, head, nhead, bits, SELFTEST_IID_SAMPLES))) {
+			fprintf(stderr, "qrt-selftest: %s\n", why ? why : "out of memory for the estimators");
+			free(head);
+			return 1;
+		}
 	}
 	free(head);
 
@@ -93,7 +111,7 @@ int selftest_file(const struct selftest_opts *o)
 	r.name = o->file;
 	r.status = "ok";
 	r.startup = "-";
-	r.sample_bits = 8;
+	r.sample_bits = a.est_bits;
 	r.claimed = -1;
 	r.samples = a.ent.samples;
 	r.seconds = t1 - t0;
@@ -110,5 +128,13 @@ int selftest_file(const struct selftest_opts *o)
 	else if (r.verdict[0] == 'F')
 		snprintf(r.reason, sizeof r.reason, "chi-square probability %.4f%% is in a 0.01%% tail",
 			 a.ent.chisq_p * 100);
+	if (a.est_bits < 8) {
+		/* FIPS 140-2 and ent judge bytes; samples of fewer bits are not
+		 * uniform bytes, and a file has no claim to hold the estimate
+		 * against: the estimates are the result */
+		r.verdict = "ASSESSED";
+		snprintf(r.reason, sizeof r.reason, "%u-bit samples: the byte batteries (FIPS 140-2, "
+			 "ent) do not apply; no pass or fail", a.est_bits);
+	}
 	return report(o, &r, 1);
 }

@@ -20,14 +20,18 @@ static void usage(FILE *f)
 	fprintf(f,
 		"usage: qrt-selftest [--source NAME]... [--samples N] [--seconds T]\n"
 		"                    [--json] [--dump PATH] [--iid] [--quiet]\n"
-		"       qrt-selftest --file PATH [--samples N] [--iid] [--json] [--ent | --ent-csv | --rngtest]\n"
+		"       qrt-selftest --file PATH [--bits N] [--samples N] [--iid] [--json]\n"
+		"                    [--ent | --ent-csv | --rngtest]\n"
 		"       qrt-selftest --list | --help | --version\n"
 		"\n"
 		"  --source NAME  test only this source (repeatable; absent is then a failure)\n"
-		"  --samples N    samples per source for the estimators (default %u)\n"
+		"  --samples N    samples per source for the estimators (default %u, what\n"
+		"                 SP 800-90B asks; fewer is marked short)\n"
 		"  --seconds T    stop collecting a source after T seconds (default %g)\n"
 		"  --json         machine-readable report on stdout (schema in qrt-selftest(1))\n"
 		"  --file PATH    assess a file's bytes as ent and rngtest would, plus estimators\n"
+		"  --bits N       with --file: the low N bits (1-8) of each byte are a sample, as\n"
+		"                 for NIST's ea_non_iid (default 8)\n"
 		"  --ent          with --file: print only ent's report, as ent prints it\n"
 		"  --ent-csv      with --file: print only ent -t's CSV, as ent -t prints it\n"
 		"  --rngtest      with --file: print only rngtest's counters, as rngtest prints them\n"
@@ -132,6 +136,11 @@ int main(int argc, char **argv)
 		} else if (is_opt(a, "--samples")) {
 			if (parse_size(optval(argc, argv, &i, "--samples"), &o.samples))
 				return usage_error("--samples needs a positive integer", NULL);
+		} else if (is_opt(a, "--bits")) {
+			size_t nb;
+			if (parse_size(optval(argc, argv, &i, "--bits"), &nb) || nb > 8)
+				return usage_error("--bits needs a width from 1 to 8", NULL);
+			o.bits = (unsigned)nb;
 		} else if (is_opt(a, "--seconds")) {
 			if (parse_seconds(optval(argc, argv, &i, "--seconds"), &o.seconds))
 				return usage_error("--seconds needs a positive number (at most 86400)", NULL);
@@ -153,6 +162,8 @@ int main(int argc, char **argv)
 		return usage_error("--ent and --rngtest need --file", NULL);
 	if (o.file && (o.nsources || o.dump || o.list))
 		return usage_error("--file excludes --source, --dump and --list", NULL);
+	if (o.bits && !o.file)
+		return usage_error("--bits needs --file (a source's width is its own)", NULL);
 	if (o.json && (o.ent_only || o.rngtest_only))
 		return usage_error("--json excludes --ent and --rngtest", NULL);
 	o.progress = !o.quiet && !o.json && isatty(2);

@@ -48,6 +48,28 @@ static void json_row(FILE *f, const struct row *r)
 		fputs("null", f);
 	else
 		json_num(f, r->claimed);
+	fprintf(f, ", \"claim\": ");
+	if (r->has_info && r->info.assessed_by >= 0) {
+		fprintf(f, "{\"measured_at_open\": true, \"startup_h\": ");
+		json_num(f, r->info.assessed_millibits / 1000.0);
+		fprintf(f, ", \"startup_samples\": %u, \"startup_estimator\": ",
+			(unsigned)r->info.assessed_samples);
+		json_string(f, qrt_sp90b_name(r->info.assessed_by & 15));
+		fprintf(f, ", \"startup_on_bits\": %s, \"fraction\": ",
+			r->info.assessed_by >= 16 ? "true" : "false");
+		json_num(f, (double)QRT_JITTER_CLAIM_NUM / QRT_JITTER_CLAIM_DEN);
+		fprintf(f, ", \"ceiling\": ");
+		json_num(f, r->info.ceiling_millibits / 1000.0);
+		fprintf(f, ", \"h\": ");
+		json_num(f, r->info.h_millibits / 1000.0);
+		fputc('}', f);
+	} else if (r->has_info) {
+		fprintf(f, "{\"measured_at_open\": false, \"h\": ");
+		json_num(f, r->info.h_millibits / 1000.0);
+		fputc('}', f);
+	} else {
+		fputs("null", f);
+	}
 	fprintf(f, ", \"estimated_h\": ");
 	if (a && a->h_min_est >= 0)
 		json_num(f, a->h_min);
@@ -58,22 +80,41 @@ static void json_row(FILE *f, const struct row *r)
 		json_string(f, qrt_sp90b_name(a->h_min_est));
 	else
 		fputs("null", f);
+	fprintf(f, ", \"estimator_on_bits\": %s",
+		a && a->h_min_est >= 0 && a->h_min_bits ? "true" : "false");
 	fprintf(f, ", \"health_failures\": %llu, \"samples\": %llu, \"seconds\": ",
 		r->health_failures, r->samples);
 	json_num(f, r->seconds);
 	fprintf(f, ", \"bytes_per_second\": ");
 	json_num(f, r->bytes_per_second);
 	if (a) {
-		fprintf(f, ",\n     \"estimators\": {");
-		for (e = 0; e < QRT_SP90B_NEST; e++) {
-			fprintf(f, "%s\"%s\": ", e ? ", " : "", qrt_sp90b_name(e));
-			if (a->est_rc[e] == 0)
-				json_num(f, a->est_h[e]);
-			else
-				fputs("null", f);
+		int k;
+		for (k = 0; k < 2; k++) {
+			fprintf(f, ",\n     \"%s\": {", k ? "estimators_bitstring" : "estimators");
+			for (e = 0; e < QRT_SP90B_NEST; e++) {
+				fprintf(f, "%s\"%s\": ", e ? ", " : "", qrt_sp90b_name(e));
+				if (a->est_run && a->sp.rc[k][e] == 0)
+					json_num(f, a->sp.h[k][e]);
+				else
+					fputs("null", f);
+			}
+			fputc('}', f);
 		}
-		fprintf(f, "}, \"est_samples\": %zu, \"est_bits\": %u,\n     \"fips\": {\"blocks\": %llu, \"successes\": %llu, \"failures\": %llu",
+		fprintf(f, ",\n     \"est_samples\": %zu, \"est_bits\": %u, \"short\": %s, "
+			   "\"alphabet\": %u, \"h_original\": ",
 			a->est_samples, a->est_bits,
+			a->est_samples < SELFTEST_FULL_SAMPLES ? "true" : "false",
+			a->est_run ? a->sp.alphabet : 0u);
+		if (a->est_run)
+			json_num(f, a->sp.h_original);
+		else
+			fputs("null", f);
+		fprintf(f, ", \"h_bitstring\": ");
+		if (a->est_run && a->sp.bitstring)
+			json_num(f, a->sp.h_bitstring);
+		else
+			fputs("null", f);
+		fprintf(f, ",\n     \"fips\": {\"blocks\": %llu, \"successes\": %llu, \"failures\": %llu",
 			(unsigned long long)a->fips.blocks,
 			(unsigned long long)a->fips.successes,
 			(unsigned long long)a->fips.failures);
@@ -148,17 +189,40 @@ static void details(FILE *f, const struct row *r)
 		fprintf(f, "%s%s %llu", i ? ", " : "", qrt_fips_test_name(i),
 			(unsigned long long)a->fips.fail[i]);
 	fprintf(f, ")%s\n", a->fips_ok ? "" : "  <- too many");
-	fprintf(f, "  SP 800-90B, %zu samples of %u bits, min-entropy per sample:\n   ",
-		a->est_samples, a->est_bits);
-	for (e = 0; e < QRT_SP90B_NEST; e++) {
-		if (a->est_rc[e] == 0)
-			fprintf(f, " %s %.4f", qrt_sp90b_name(e), a->est_h[e]);
-		else if (a->est_rc[e] < 0)
-			fprintf(f, " %s (%s)", qrt_sp90b_name(e), qrt_error_name(a->est_rc[e]));
-		if (e == 4)
-			fprintf(f, "\n   ");
+	if (r->has_info && r->info.assessed_by >= 0)
+		fprintf(f, "  claim:   %.3f bits per sample, measured at open: %u/%u of the start-up\n"
+			   "           assessment %.3f (%s%s, %u samples), at most the ceiling %.3f\n",
+			r->info.h_millibits / 1000.0, QRT_JITTER_CLAIM_NUM, QRT_JITTER_CLAIM_DEN,
+			r->info.assessed_millibits / 1000.0, qrt_sp90b_name(r->info.assessed_by & 15),
+			r->info.assessed_by >= 16 ? " on the bits" : "",
+			(unsigned)r->info.assessed_samples, r->info.ceiling_millibits / 1000.0);
+	fprintf(f, "  SP 800-90B, %zu samples of %u bits%s (alphabet %u):\n",
+		a->est_samples, a->est_bits,
+		a->est_samples < SELFTEST_FULL_SAMPLES ? ", short of the standard's 10^6" : "",
+		a->est_run ? a->sp.alphabet : 0u);
+	if (a->est_run) {
+		int k;
+		for (k = 0; k < 2; k++) {
+			if (k == 1 && !a->sp.bitstring)
+				continue;
+			fprintf(f, "    %s:\n     ", k ? "on the bits, per sample (x bits)" :
+						   "on the samples, per sample");
+			for (e = 0; e < QRT_SP90B_NEST; e++) {
+				int rc = a->sp.rc[k][e];
+				if (rc == 0)
+					fprintf(f, " %s %.4f", qrt_sp90b_name(e),
+						a->sp.h[k][e] * (k ? a->est_bits : 1));
+				else if (rc < 0)
+					fprintf(f, " %s (%s)", qrt_sp90b_name(e), qrt_error_name(rc));
+				if (e == 4)
+					fprintf(f, "\n     ");
+			}
+			fprintf(f, "\n");
+		}
+		fprintf(f, "    H_original %.4f, H_bitstring %.4f per bit: assessed %.4f per sample\n",
+			a->sp.h_original, a->sp.bitstring ? a->sp.h_bitstring : 1.0,
+			a->sp.h_assessed);
 	}
-	fprintf(f, "\n");
 	if (a->iid_run) {
 		fprintf(f, "  IID (SP 800-90B 5, informational): chi-square fit ");
 		if (a->iid_fit_rc == 0)
@@ -208,19 +272,23 @@ int report(const struct selftest_opts *o, struct row *rows, int n)
 	for (i = 0; i < n; i++)
 		if ((int)strlen(rows[i].name) > w)
 			w = (int)strlen(rows[i].name);
-	printf("%-*s %-7s %-8s %9s %9s %-11s %7s %12s  %s\n", w, "source", "status",
-	       "startup", "claimed", "estimated", "(by)", "health", "throughput",
-	       "verdict");
+	printf("%-*s %-7s %-8s %9s %9s %-13s %15s %7s %12s  %s\n", w, "source", "status",
+	       "startup", "claimed", "estimated", "(by)", "samples", "health",
+	       "throughput", "verdict");
 	for (i = 0; i < n; i++) {
 		const struct row *r = &rows[i];
-		char cl[32] = "-", es[32] = "-", tp[32] = "-";
-		const char *by = "";
+		char cl[32] = "-", es[32] = "-", tp[32] = "-", by[32] = "", ns[32] = "-";
 		if (r->claimed >= 0)
-			snprintf(cl, sizeof cl, "%.4f", r->claimed);
+			snprintf(cl, sizeof cl, "%s%.4f",
+				 r->has_info && r->info.assessed_by >= 0 ? "*" : "", r->claimed);
 		if (r->a && r->a->h_min_est >= 0) {
 			snprintf(es, sizeof es, "%.4f", r->a->h_min);
-			by = qrt_sp90b_name(r->a->h_min_est);
+			snprintf(by, sizeof by, "%s%s", qrt_sp90b_name(r->a->h_min_est),
+				 r->a->h_min_bits ? "/bits" : "");
 		}
+		if (r->a && r->a->est_samples)
+			snprintf(ns, sizeof ns, "%zu%s", r->a->est_samples,
+				 r->a->est_samples < SELFTEST_FULL_SAMPLES ? " short" : "");
 		if (r->bytes_per_second > 0) {
 			double b = r->bytes_per_second;
 			if (b >= 1e6)
@@ -230,14 +298,16 @@ int report(const struct selftest_opts *o, struct row *rows, int n)
 			else
 				snprintf(tp, sizeof tp, "%.0f B/s", b);
 		}
-		printf("%-*s %-7s %-8s %9s %9s %-11s %7llu %12s  %s\n", w, r->name,
-		       r->status, r->startup, cl, es, by, r->health_failures, tp,
+		printf("%-*s %-7s %-8s %9s %9s %-13s %15s %7llu %12s  %s\n", w, r->name,
+		       r->status, r->startup, cl, es, by, ns, r->health_failures, tp,
 		       r->verdict);
 		if (r->reason[0])
 			printf("  %s\n", r->reason);
 	}
-	printf("(min-entropy in bits per sample; claimed = the source's claim, estimated = the\n"
-	       " lowest SP 800-90B estimate; health = health-test alarms while collecting)\n");
+	printf("(min-entropy in bits per sample; claimed = the source's claim, * = measured at open;\n"
+	       " estimated = SP 800-90B's min(H_original, bits x H_bitstring), /bits = from the\n"
+	       " bitstring; samples = assessed, short = fewer than the standard's 10^6;\n"
+	       " health = health-test alarms while collecting)\n");
 	for (i = 0; i < n; i++)
 		details(stdout, &rows[i]);
 	return fail;

@@ -7,9 +7,12 @@
 #include <stdio.h>
 
 #include "assess.h"
+#include "qrt/source.h"
 
 #define SELFTEST_MAX_SOURCES 32
-#define SELFTEST_DEFAULT_SAMPLES 100000u
+/* SP 800-90B assesses 10^6 samples; fewer is a "short" assessment. */
+#define SELFTEST_DEFAULT_SAMPLES 1000000u
+#define SELFTEST_FULL_SAMPLES 1000000u
 #define SELFTEST_DEFAULT_SECONDS 10.0
 /* MultiMMC and LZ78Y tables are capped at this (they report QRT_ENOSPC if
  * the data would need more). */
@@ -22,6 +25,7 @@ struct selftest_opts {
 	int nsources;
 	size_t samples;
 	double seconds;
+	unsigned bits; /* --file: bits per sample, 1..8; 0: 8 */
 	const char *file;
 	const char *dump;
 	int json, quiet, progress, ent_only, rngtest_only, list, iid;
@@ -35,11 +39,13 @@ struct row {
 	const char *startup;  /* "pass", "fail", "-" */
 	unsigned sample_bits;
 	double claimed;       /* claimed min-entropy per estimator sample, <0 unknown */
+	qrt_source_info info; /* the source's claim and how it was set */
+	int has_info;
 	unsigned long long health_failures;
 	unsigned long long samples;
 	double seconds;
 	double bytes_per_second;
-	const char *verdict;  /* "PASS", "FAIL", "ABSENT" */
+	const char *verdict;  /* "PASS", "FAIL", "ABSENT", "ASSESSED" (narrow file samples) */
 	struct assessment *a; /* NULL when nothing was collected */
 };
 

@@ -90,8 +90,9 @@ static void test_source(const struct selftest_opts *o, const qrt_source_backend 
 		r->verdict = "FAIL";
 		return;
 	}
-	t0 = now_s();
 	rc = qrt_source_open(&src, b, NULL, ctx, qrt_source_ctx_size(b), 0);
+	t0 = now_s(); /* --seconds and the throughput count from here: the jitter
+		       * sources' open measures them first (several seconds) */
 	if (rc) {
 		r->status = "failed";
 		r->verdict = "FAIL";
@@ -107,6 +108,8 @@ static void test_source(const struct selftest_opts *o, const qrt_source_backend 
 	r->startup = "pass";
 	r->status = "ok";
 	r->reason[0] = 0;
+	r->info = src.info;
+	r->has_info = 1;
 	bits = src.info.sample_bits;
 	r->sample_bits = bits;
 	/* the estimators' samples: the raw samples up to 8 bits, else bytes */
@@ -181,9 +184,11 @@ static void test_source(const struct selftest_opts *o, const qrt_source_backend 
 			if (dump_samples(path, samples, ns))
 				fprintf(stderr, "qrt-selftest: cannot write %s\n", path);
 		}
-		if (ns > 0 && (assess_estimators(r->a, samples, ns, eb, &ao) ||
+		const char *why = NULL;
+		if (ns > 0 && (assess_estimators(r->a, samples, ns, eb, &ao, &why) ||
 			       (o->iid && assess_iid(r->a, samples, ns, eb, SELFTEST_IID_SAMPLES)))) {
-			snprintf(r->reason, sizeof r->reason, "out of memory for the estimators");
+			snprintf(r->reason, sizeof r->reason, "%s",
+				 why ? why : "out of memory for the estimators");
 			r->status = "failed";
 		}
 	}
@@ -200,8 +205,9 @@ static void test_source(const struct selftest_opts *o, const qrt_source_backend 
 	} else if (r->a->h_min < claim_sample) {
 		r->verdict = "FAIL";
 		snprintf(r->reason, sizeof r->reason,
-			 "estimated %.4f < claimed %.4f bits per sample (%s)", r->a->h_min,
-			 claim_sample, qrt_sp90b_name(r->a->h_min_est));
+			 "estimated %.4f < claimed %.4f bits per sample (%s%s)", r->a->h_min,
+			 claim_sample, qrt_sp90b_name(r->a->h_min_est),
+			 r->a->h_min_bits ? " on the bits" : "");
 	} else if (claim_sample * 8.0 / (bits <= 8 ? bits : 8) >= 7.5 && !r->a->fips_ok) {
 		/* a source claiming (nearly) full entropy must pass FIPS 140-2 */
 		r->verdict = "FAIL";

@@ -11,6 +11,24 @@ void qrt_pool_init(qrt_pool *p)
 	p->min_sources = 1;
 }
 
+int qrt_pool_set_min(qrt_pool *p, uint32_t min_sources)
+{
+	if (!p || min_sources < 1 || min_sources > QRT_POOL_MAX)
+		return QRT_EINVAL;
+	p->min_sources = min_sources;
+	return 0;
+}
+
+uint32_t qrt_pool_changes(qrt_pool *p)
+{
+	uint32_t m;
+	if (!p)
+		return 0;
+	m = p->changed_mask;
+	p->changed_mask = 0;
+	return m;
+}
+
 int qrt_pool_add(qrt_pool *p, qrt_source *s)
 {
 	if (!p || !s || !s->backend || s->state == QRT_SOURCE_CLOSED)
@@ -19,6 +37,7 @@ int qrt_pool_add(qrt_pool *p, qrt_source *s)
 		return QRT_ENOSPC;
 	p->src[p->n] = s;
 	p->status[p->n] = 0;
+	p->delivering_mask |= (uint32_t)1 << p->n;
 	p->n++;
 	return 0;
 }
@@ -55,6 +74,8 @@ static int pool_block(qrt_pool *p, uint8_t digest[QRT_SHA256_SIZE])
 		got++;
 	}
 	qrt_wipe(part, sizeof part);
+	p->changed_mask |= p->delivering_mask ^ p->contributed_mask;
+	p->delivering_mask = p->contributed_mask;
 	if (got < p->min_sources || got == 0) {
 		qrt_wipe(&h, sizeof h);
 		return QRT_ENODEV;

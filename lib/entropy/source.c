@@ -206,6 +206,7 @@ int qrt_source_open(qrt_source *s, const qrt_source_backend *b,
 	}
 	memset(ctx_mem, 0, b->ctx_size);
 	why[0] = '\0';
+	s->info.assessed_by = -1; /* a fixed claim unless open() measures */
 	rc = b->open(ctx_mem, config, &s->info, why, sizeof why);
 	if (rc) {
 		set_reason(s, why[0] ? why : qrt_strerror(rc));

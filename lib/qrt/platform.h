@@ -81,6 +81,8 @@ struct qrt_jitter_config {
 	int (*now)(void *user, uint64_t *ticks);
 	void (*wait)(void *user, uint32_t loops);
 	void *user;
+	/** The claim's ceiling in millibits (0: the backend's, its .claim). */
+	uint32_t ceiling_millibits;
 };
 /**
  * Timer test at open: deltas taken, and the minimum number of distinct low
@@ -98,6 +100,24 @@ struct qrt_jitter_config {
  * ~1000 ticks of a ns clock but only ~10 of Windows' 10 MHz
  * QueryPerformanceCounter, where a fixed loop sometimes failed the test.
  */
+/**
+ * The claim is measured at open (SP 800-90B's estimators cannot be trusted
+ * with a timer on an unknown machine, so the source measures itself): after
+ * the timer test, QRT_JITTER_ASSESS_SLEEP (QRT_JITTER_ASSESS_BUSY) samples
+ * are collected, not used, and assessed with qrt_sp90b_assess() - MCV,
+ * t-tuple, LRS, MultiMCW and lag on the samples, every estimator but t-tuple
+ * and LRS on their bits (the ones whose memory the context can hold). Of the
+ * lowest estimate H the source claims
+ *     claim = min(ceiling, floor(1000 H * QRT_JITTER_CLAIM_NUM /
+ *                                QRT_JITTER_CLAIM_DEN)) millibits
+ * and refuses itself (QRT_ENOTSUP, with the numbers) when that is below
+ * QRT_JITTER_FLOOR_MILLIBITS. Why 1/4: docs/entropy.md, "Claims".
+ */
+#define QRT_JITTER_ASSESS_SLEEP 1024u
+#define QRT_JITTER_ASSESS_BUSY 100000u
+#define QRT_JITTER_CLAIM_NUM 1u
+#define QRT_JITTER_CLAIM_DEN 4u
+#define QRT_JITTER_FLOOR_MILLIBITS 30u
 #define QRT_JITTER_BUSY_LOOPS_MIN 1024u
 #define QRT_JITTER_BUSY_DOUBLINGS 12u
 #define QRT_JITTER_BUSY_MIN_TICKS 64u

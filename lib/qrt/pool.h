@@ -4,10 +4,17 @@
  *
  * A pool holds pointers to caller-opened sources. Each pool block is
  * SHA-256 over, for every source that delivers, its name and one
- * 32-byte conditioned (full-entropy) block from it. A source that fails is
- * left out of that block and recorded in status[] (never silently: the
- * caller sees which contributed in contributed_mask); if none delivers, the
- * read fails with QRT_ENODEV and nothing is written.
+ * 32-byte conditioned (full-entropy) block from it.
+ *
+ * What the pool guarantees: every 32-byte block it writes includes a
+ * full-entropy block (320 bits of claimed min-entropy, conditioned) from
+ * each of at least min_sources sources (qrt_pool_set_min(), default 1) that
+ * passed their health tests for that block; a source that fails is left
+ * out, and never replaced by anything weaker. Fewer than min_sources: the
+ * read fails with QRT_ENODEV and nothing is written. A source that leaves
+ * (fails, or a failed one delivers again) is never silent:
+ * contributed_mask and status[] say who fed the last block and why the
+ * others did not, and qrt_pool_changes() returns each change once.
  */
 #ifndef QRT_POOL_H
 #define QRT_POOL_H
@@ -30,10 +37,27 @@ typedef struct qrt_pool {
 	uint32_t n;
 	uint32_t contributed_mask;  /**< bit i: src[i] fed the last block */
 	uint32_t min_sources;       /**< blocks need at least this many (>= 1) */
+	uint32_t changed_mask;      /**< sources whose delivering changed, not yet reported */
+	uint32_t delivering_mask;   /**< sources that delivered their last block
+				       (set for a source when it is added) */
 } qrt_pool;
 
 /** Empties the pool; min_sources = 1. */
 QRT_API void qrt_pool_init(qrt_pool *p);
+
+/**
+ * Sets the least number of sources each block must include (1 ..
+ * QRT_POOL_MAX). Returns QRT_EINVAL outside that range (p unchanged).
+ */
+QRT_API int qrt_pool_set_min(qrt_pool *p, uint32_t min_sources);
+
+/**
+ * The sources whose delivering changed since the last call (bit i: src[i]
+ * failed to deliver a block after delivering, or delivered again after
+ * failing), and clears them. For each, status[i] and qrt_source_reason()
+ * say why. 0 for NULL.
+ */
+QRT_API uint32_t qrt_pool_changes(qrt_pool *p);
 
 /**
  * Adds an opened source. Returns QRT_ENOSPC when the pool is full,

@@ -75,6 +75,17 @@ typedef struct qrt_source_info {
 	 * follow from this claim.
 	 */
 	uint32_t h_millibits;
+	/*
+	 * How a source that measures itself at open (jitter, jitter-busy)
+	 * settled its claim; all zero (assessed_by -1) for a fixed claim:
+	 * h_millibits = min(ceiling_millibits, the fraction of
+	 * assessed_millibits that the backend states, qrt/platform.h).
+	 */
+	uint32_t assessed_millibits; /**< lowest estimate of the start-up assessment */
+	uint32_t assessed_samples;   /**< samples that assessment used */
+	int32_t assessed_by;         /**< its estimator (enum qrt_sp90b_estimator), + 16 when it
+					  ran on the bitstring; -1 when none */
+	uint32_t ceiling_millibits;  /**< the ceiling the claim may not exceed */
 } qrt_source_info;
 
 /**

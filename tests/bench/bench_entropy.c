@@ -15,7 +15,8 @@
 #define HAVE_X86 1
 #endif
 
-static qrt_source_ctx_word mem[512];
+/* room for every backend's context (jitter-busy: about 3.4 MB) */
+static qrt_source_ctx_word mem[(4u << 20) / sizeof(qrt_source_ctx_word)];
 static uint64_t samples[1 << 16];
 static uint8_t bytes[1 << 16];
 

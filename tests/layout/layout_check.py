@@ -39,7 +39,7 @@ USES = {
     "rng": set(),
     "sampling": {"rng"},
     "discrepancy": {"rng", "sampling"},
-    "entropy": {"rng"},
+    "entropy": {"rng", "stats"},
     "stats": {"rng"},
 }
 TOP_FILES = {"error.c", "text.c", "qrt.pc.in"}

@@ -23,7 +23,9 @@ static int failures, count;
 		}                                                             \
 	} while (0)
 
-static qrt_source_ctx_word mem[256];
+/* room for every backend's context (jitter-busy's holds its start-up
+ * assessment's scratch, about 3.4 MB) */
+static qrt_source_ctx_word mem[(4u << 20) / sizeof(qrt_source_ctx_word)];
 
 static int all_zero(const void *p, size_t n)
 {
@@ -54,6 +56,11 @@ static void real_source(const char *name)
 	rc = qrt_source_open(&s, b, NULL, mem, sizeof mem, 0);
 	snprintf(label, sizeof label, "%s open + 1024-sample start-up test (%s)", name,
 		 rc ? qrt_source_reason(&s) : "passed");
+	if (rc == 0 && s.info.assessed_by >= 0)
+		printf("# %s: claims %u millibits: a quarter of %u (start-up assessment, %u samples), "
+		       "ceiling %u\n", name, (unsigned)s.info.h_millibits,
+		       (unsigned)s.info.assessed_millibits, (unsigned)s.info.assessed_samples,
+		       (unsigned)s.info.ceiling_millibits);
 	/* jitter-busy lengthens its loop until QueryPerformanceCounter
 	 * resolves it (lib/entropy/jitter.c), so a refusal here is a failure */
 	CHECK(rc == 0, label);
@@ -133,6 +140,7 @@ static void coarse_busy(void)
 	qrt_source s;
 	char label[160];
 	int rc;
+	memset(&c, 0, sizeof c);
 	memset(&m, 0, sizeof m);
 	c.now = coarse_now;
 	c.wait = coarse_wait;
@@ -154,6 +162,7 @@ static void mock_clocks(void)
 		qrt_source s;
 		char label[160];
 		int rc;
+		memset(&c, 0, sizeof c);
 		memset(&m, 0, sizeof m);
 		m.kind = kind;
 		c.now = mock_now;
@@ -170,9 +179,10 @@ static void mock_clocks(void)
 		qrt_source s;
 		uint64_t raw[64];
 		int rc;
+		memset(&c, 0, sizeof c);
 		memset(&m, 0, sizeof m);
 		m.kind = 2;
-		m.stop_after = 2 * (64 + 1024) + 10;
+		m.stop_after = 2 * (64 + QRT_JITTER_ASSESS_SLEEP + 1024) + 10;
 		c.now = mock_now;
 		c.wait = no_wait;
 		c.user = &m;
