@@ -61,10 +61,11 @@ set -e
 echo "   exit status $rc, $(wc -c < "$OUT/fwh.bin") bytes written"
 
 echo
-echo "== qrt-selftest: every entropy source, briefly (4 s each at most)"
+echo "== qrt-selftest: every entropy source, briefly (2 s and 50000 samples each at most:"
+echo "   short of the standard's 10^6, which plain qrt-selftest assesses in about two minutes)"
 set +e
-"$B/qrt-selftest" --seconds 4 --samples 10000 --json > "$OUT/selftest.json" 2>/dev/null
-"$B/qrt-selftest" --seconds 4 --samples 10000 > "$OUT/selftest.txt" 2>&1
+"$B/qrt-selftest" --seconds 2 --samples 50000 --json > "$OUT/selftest.json" 2>/dev/null
+"$B/qrt-selftest" --seconds 2 --samples 50000 > "$OUT/selftest.txt" 2>&1
 rc=$?
 set -e
 sed '/^$/,$d; s/^/   /' "$OUT/selftest.txt"

@@ -61,3 +61,13 @@ CHECK_EXTRA += entropy-cli
 .PHONY: entropy-cli
 entropy-cli: $(B)/qrt$(EXE)
 	@TEST_WRAPPER="$(TEST_WRAPPER)" sh tests/entropy_cli.sh ./$(B)/qrt$(EXE)
+
+# What each source's claim rests on: 10^6-sample assessments of every
+# present source (about 45 minutes: the sleep-jitter source gives ~700
+# samples/s). Writes the markdown table of docs/entropy.md, "Claims".
+# CLAIM_REPS runs of the fast sources, CLAIM_SLOW_REPS of hwrng and jitter.
+CLAIM_REPS ?= 10
+CLAIM_SLOW_REPS ?= 1
+.PHONY: entropy-claims
+entropy-claims: $(B)/qrt-selftest$(EXE)
+	@sh tests/entropy_claims.sh $(B) $(SYS_PYTHON) $(CLAIM_REPS) $(CLAIM_SLOW_REPS) | tee $(B)/entropy-claims.md

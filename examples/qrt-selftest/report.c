@@ -272,7 +272,7 @@ int report(const struct selftest_opts *o, struct row *rows, int n)
 	for (i = 0; i < n; i++)
 		if ((int)strlen(rows[i].name) > w)
 			w = (int)strlen(rows[i].name);
-	printf("%-*s %-7s %-8s %9s %9s %-13s %15s %7s %12s  %s\n", w, "source", "status",
+	printf("%-*s %-7s %-8s %9s %9s %-16s %13s %7s %12s  %s\n", w, "source", "status",
 	       "startup", "claimed", "estimated", "(by)", "samples", "health",
 	       "throughput", "verdict");
 	for (i = 0; i < n; i++) {
@@ -298,7 +298,7 @@ int report(const struct selftest_opts *o, struct row *rows, int n)
 			else
 				snprintf(tp, sizeof tp, "%.0f B/s", b);
 		}
-		printf("%-*s %-7s %-8s %9s %9s %-13s %15s %7llu %12s  %s\n", w, r->name,
+		printf("%-*s %-7s %-8s %9s %9s %-16s %13s %7llu %12s  %s\n", w, r->name,
 		       r->status, r->startup, cl, es, by, ns, r->health_failures, tp,
 		       r->verdict);
 		if (r->reason[0])

@@ -7,10 +7,12 @@
 #include "qrt/sha256.h"
 
 /* The generator's output is full entropy once seeded, but a claim is only
- * useful if qrt-selftest can confirm it: SP 800-90B's compression estimate
- * of ideal bytes is 5.5-6.0 bits at 10^4 samples and about 6.9 at 10^6, so
- * a claim of 7 failed every self-test. Credit 5 of 8 bits. */
-#define OS_H_MILLIBITS 5000u
+ * useful if qrt-selftest can confirm it, and SP 800-90B's assessment of
+ * ideal bytes at its 10^6 samples is about 7.2-7.35 bits (the compression
+ * estimator on the bits, docs/entropy.md "Claims"): credit 6 of 8 bits, a
+ * margin of 1.2. (At 10^4 samples ideal bytes assess at 5.5-6.0; qrt-selftest
+ * marks such an assessment "short".) */
+#define OS_H_MILLIBITS 6000u
 #define OS_CHUNK 256u
 
 struct os_ctx {
