@@ -7,12 +7,13 @@
 #include "qrt/sha256.h"
 
 /* The generator's output is full entropy once seeded, but a claim is only
- * useful if qrt-selftest can confirm it, and SP 800-90B's assessment of
- * ideal bytes at its 10^6 samples is about 7.2-7.35 bits (the compression
- * estimator on the bits, docs/entropy.md "Claims"): credit 6 of 8 bits, a
- * margin of 1.2. (At 10^4 samples ideal bytes assess at 5.5-6.0; qrt-selftest
- * marks such an assessment "short".) */
-#define OS_H_MILLIBITS 6000u
+ * useful if qrt-selftest can confirm it on SP 800-90B's 10^6 samples, and
+ * there ideal bytes assess at 7.1-7.45 bits in most runs, 6.64 in about one
+ * in five (a predictor's longest run of right guesses is 3, not 2: its
+ * P_local bound), 5.31 in about one in a thousand (a run of 4) and 4.42 in
+ * about one in 10^6 (a run of 5); docs/entropy.md "Claims". Credit 5 of 8
+ * bits: below all but the last. */
+#define OS_H_MILLIBITS 5000u
 #define OS_CHUNK 256u
 
 struct os_ctx {
