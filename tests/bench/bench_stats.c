@@ -64,6 +64,27 @@ int main(void)
 		else
 			printf("| %-12s | %18s | %18.1f |\n", qrt_sp90b_name(est), "binary only", t1 / 1e6);
 	}
+	{
+		/* the whole assessment qrt-selftest runs: 10^6 bytes, all ten
+		 * estimators on the samples and on their 8 x 10^6 bits */
+		size_t min, worst = qrt_sp90b_assess_scratch_size(1000000, 8, NULL, &min);
+		/* as qrt-selftest: the tables capped at 128 MiB, but never below
+		 * the minimum (the bitstring's suffix arrays: 24 bytes a bit) */
+		size_t size = worst < ((size_t)128 << 20) ? worst : (size_t)128 << 20;
+		if (size < min)
+			size = min;
+		void *scr = malloc(size);
+		qrt_sp90b_assessment a;
+		if (scr) {
+			BENCH_BEST_NS(1, bench_keep((uint64_t)qrt_sp90b_assess(data, 1000000, 8, NULL,
+									scr, size, &a)), ns);
+			printf("\nqrt_sp90b_assess, 10^6 bytes (H_original and H_bitstring, all ten): "
+			       "%.1f s with %.0f MB of scratch, assessed %.4f bits per byte (%s%s)\n",
+			       ns / 1e9, size / 1e6, a.h_assessed, qrt_sp90b_name(a.lowest),
+			       a.lowest_bitstring ? " on the bits" : "");
+			free(scr);
+		}
+	}
 	free(data);
 	free(bits);
 	return 0;
