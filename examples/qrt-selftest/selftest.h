@@ -10,7 +10,10 @@
 #include "qrt/source.h"
 
 #define SELFTEST_MAX_SOURCES 32
-/* SP 800-90B assesses 10^6 samples; fewer is a "short" assessment. */
+/* Exit status when there was too little data to assess (verdict SHORT). */
+#define SELFTEST_EXIT_SHORT 3
+/* SP 800-90B assesses 10^6 samples; fewer is a "short" assessment (a mark,
+ * not the verdict SHORT). */
 #define SELFTEST_DEFAULT_SAMPLES 1000000u
 #define SELFTEST_FULL_SAMPLES 1000000u
 #define SELFTEST_DEFAULT_SECONDS 10.0
@@ -45,7 +48,8 @@ struct row {
 	unsigned long long samples;
 	double seconds;
 	double bytes_per_second;
-	const char *verdict;  /* "PASS", "FAIL", "ABSENT", "ASSESSED" (narrow file samples) */
+	const char *verdict;  /* "PASS", "FAIL", "ABSENT", "SHORT" (too little data),
+			       * "ASSESSED" (narrow file samples) */
 	struct assessment *a; /* NULL when nothing was collected */
 };
 

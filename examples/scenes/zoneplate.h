@@ -21,10 +21,10 @@
  *    x interval: Fresnel integrals, here from a power series (|t| <= 2) and
  *    the continued fraction of erfc (|t| > 2). f^2 = (1 - cos 2(x^2+y^2))/2
  *    gives the second moment the same way.
- * Header-only (static inline) so the program and the tests share it.
+ * The code is in zoneplate.c, linked by the zoneplate program and the tests.
  */
-#ifndef EXP_SCENE_ZONEPLATE_H
-#define EXP_SCENE_ZONEPLATE_H
+#ifndef SCENES_ZONEPLATE_H
+#define SCENES_ZONEPLATE_H
 
 #include <complex.h>
 #include <math.h>
@@ -50,22 +50,9 @@ typedef struct zp_scene {
 } zp_scene;
 
 /** QRT_EINVAL for w or h of 0 or above ZP_MAX_SIDE or nyq not in (0, 64]. */
-static inline int zp_scene_init(zp_scene *s, uint32_t w, uint32_t h, double nyq)
-{
-	if (!s || w == 0 || h == 0 || w > ZP_MAX_SIDE || h > ZP_MAX_SIDE ||
-	    !(nyq > 0.0 && nyq <= 64.0))
-		return QRT_EINVAL;
-	s->w = w;
-	s->h = h;
-	s->nyq = nyq;
-	s->R = sqrt(nyq * M_PI * (double)w / 4.0);
-	s->pix = 2.0 * s->R / (double)w;
-	s->x0 = -0.5 * (double)w * s->pix;
-	s->y0 = -0.5 * (double)h * s->pix;
-	s->dims = ZP_DIMS;
-	return s->pix > 0.0 ? 0 : QRT_ERANGE;
-}
+int zp_scene_init(zp_scene *s, uint32_t w, uint32_t h, double nyq);
 
+/* The image function; inline because the render loops call it per sample. */
 static inline double zp_f(double x, double y)
 {
 	return sin(x * x + y * y);
@@ -76,164 +63,67 @@ typedef struct zp_moments {
 	double mean, mean2;
 } zp_moments;
 
-/* ---- Gauss-Legendre ------------------------------------------------------ */
-
-#define ZP_GL_MAX 64
+/** Pixel moments by n x n Gauss-Legendre (x, wt from gauss_legendre()). */
+zp_moments zp_ref_gl(const zp_scene *s, uint32_t px, uint32_t py, unsigned n,
+		     const double *x, const double *wt);
 
 /**
- * Nodes and weights of n-point Gauss-Legendre on [-1, 1] by Newton's
- * method on P_n from the Chebyshev-like initial guesses; n = 1..ZP_GL_MAX.
+ * Pixel moments by n x n Gauss-Legendre on each of sub x sub equal squares
+ * of the pixel: converges at any frequency once sub grows with it.
  */
-static inline int zp_gauss_legendre(unsigned n, double *x, double *wt)
-{
-	unsigned i, it;
-	if (n == 0 || n > ZP_GL_MAX || !x || !wt)
-		return QRT_EINVAL;
-	for (i = 0; i < (n + 1) / 2; i++) {
-		double z = cos(M_PI * ((double)i + 0.75) / ((double)n + 0.5)), dp = 0.0;
-		for (it = 0; it < 100; it++) {
-			double p0 = 1.0, p1 = 0.0, z1;
-			unsigned j;
-			for (j = 0; j < n; j++) {
-				double p2 = p1;
-				p1 = p0;
-				p0 = ((2.0 * j + 1.0) * z * p1 - (double)j * p2) / (j + 1.0);
-			}
-			/* p0 = P_n(z), p1 = P_{n-1}(z) */
-			dp = (double)n * (z * p0 - p1) / (z * z - 1.0);
-			z1 = z;
-			z = z1 - p0 / dp;
-			if (fabs(z - z1) <= 1e-16)
-				break;
-		}
-		x[i] = -z;
-		x[n - 1 - i] = z;
-		wt[i] = wt[n - 1 - i] = 2.0 / ((1.0 - z * z) * dp * dp);
-	}
-	return 0;
-}
+zp_moments zp_ref_gl_sub(const zp_scene *s, uint32_t px, uint32_t py, unsigned n,
+			 unsigned sub, const double *x, const double *wt);
 
-/** Pixel moments by n x n Gauss-Legendre (x, wt from zp_gauss_legendre). */
-static inline zp_moments zp_ref_gl(const zp_scene *s, uint32_t px, uint32_t py,
-				   unsigned n, const double *x, const double *wt)
-{
-	zp_moments m;
-	double cx = s->x0 + ((double)px + 0.5) * s->pix;
-	double cy = s->y0 + ((double)py + 0.5) * s->pix;
-	double hh = 0.5 * s->pix, sum = 0.0, sum2 = 0.0;
-	unsigned i, j;
-	for (j = 0; j < n; j++) {
-		double y = cy + hh * x[j], rowsum = 0.0, rowsum2 = 0.0;
-		for (i = 0; i < n; i++) {
-			double xx = cx + hh * x[i], f = zp_f(xx, y);
-			rowsum += wt[i] * f;
-			rowsum2 += wt[i] * f * f;
-		}
-		sum += wt[j] * rowsum;
-		sum2 += wt[j] * rowsum2;
-	}
-	/* the weights sum to 2 per axis: divide by 4 for the mean */
-	m.mean = 0.25 * sum;
-	m.mean2 = 0.25 * sum2;
-	return m;
-}
-
-/* ---- Fresnel ------------------------------------------------------------- */
-
-/*
- * T(x) = int_x^inf e^{it^2} dt for x > 2 through erfc:
- * T(x) = (sqrt(pi)/2) e^{i pi/4} erfc(e^{-i pi/4} x), and for Re z > 0
- * erfc(z) = e^{-z^2}/sqrt(pi) * 1/(z + (1/2)/(z + (2/2)/(z + (3/2)/(z + ...)))),
- * evaluated by the modified Lentz method. With z^2 = -i x^2 this is
- * T(x) = (1/2) e^{i pi/4} e^{i x^2} K(z). The fraction converges slowly
- * near |z| = 2 on this ray (hundreds of terms); beyond the cap the result
- * is NaN rather than a wrong number.
+/**
+ * T(x) = int_x^inf e^{it^2} dt for x > 2 (continued fraction of erfc); NaN
+ * where the fraction has not converged.
  */
-static inline double complex zp_fresnel_tail(double x)
-{
-	const double complex w = cexp(-I * M_PI / 4.0);
-	double complex z = w * x, f = z, C = z, D = 0.0, delta;
-	const double tiny = 1e-300;
-	unsigned j;
-	for (j = 1; j < 20000; j++) {
-		double a = 0.5 * (double)j;
-		D = z + a * D;
-		if (D == 0.0)
-			D = tiny;
-		C = z + a / C;
-		if (C == 0.0)
-			C = tiny;
-		D = 1.0 / D;
-		delta = C * D;
-		f *= delta;
-		if (cabs(delta - 1.0) < 1e-16)
-			return 0.5 * conj(w) * cexp(I * x * x) / f;
-	}
-	return NAN;
-}
+double complex zp_fresnel_tail(double x);
 
 /** E(x) = int_0^x e^{it^2} dt, odd in x. */
-static inline double complex zp_fresnel(double x)
-{
-	double ax = fabs(x);
-	double complex e;
-	if (ax <= 2.0) {
-		/* sum_n i^n x^{2n+1} / (n! (2n+1)); terms peak near 2.4 at x = 2 */
-		double complex term = ax, sum = 0.0;
-		double x2 = ax * ax;
-		unsigned n;
-		for (n = 0; n < 200; n++) {
-			double complex t = term / (2.0 * n + 1.0);
-			sum += t;
-			if (cabs(t) < 1e-18)
-				break;
-			term *= I * x2 / (n + 1.0);
-		}
-		e = sum;
-	} else {
-		e = 0.5 * sqrt(M_PI) * cexp(I * M_PI / 4.0) - zp_fresnel_tail(ax);
-	}
-	return x < 0 ? -e : e;
-}
+double complex zp_fresnel(double x);
 
 /** int_a^b e^{i t^2} dt, without the cancellation of E(b) - E(a) far out. */
-static inline double complex zp_fresnel_interval(double a, double b)
-{
-	if (a > 2.0 && b > 2.0)
-		return zp_fresnel_tail(a) - zp_fresnel_tail(b);
-	if (a < -2.0 && b < -2.0)
-		return zp_fresnel_tail(-b) - zp_fresnel_tail(-a);
-	return zp_fresnel(b) - zp_fresnel(a);
-}
+double complex zp_fresnel_interval(double a, double b);
 
 /** int_a^b e^{2i t^2} dt = (1/sqrt 2) int_{a sqrt 2}^{b sqrt 2} e^{iu^2} du. */
-static inline double complex zp_fresnel_interval2(double a, double b)
-{
-	return zp_fresnel_interval(a * sqrt(2.0), b * sqrt(2.0)) / sqrt(2.0);
-}
+double complex zp_fresnel_interval2(double a, double b);
 
 /** Pixel moments from the Fresnel product. */
-static inline zp_moments zp_ref_fresnel(const zp_scene *s, uint32_t px, uint32_t py)
-{
-	zp_moments m;
-	double xa = s->x0 + (double)px * s->pix, xb = s->x0 + (double)(px + 1) * s->pix;
-	double ya = s->y0 + (double)py * s->pix, yb = s->y0 + (double)(py + 1) * s->pix;
-	double A = (xb - xa) * (yb - ya);
-	double complex ex = zp_fresnel_interval(xa, xb), ey = zp_fresnel_interval(ya, yb);
-	double complex ex2 = zp_fresnel_interval2(xa, xb), ey2 = zp_fresnel_interval2(ya, yb);
-	m.mean = cimag(ex * ey) / A;
-	m.mean2 = 0.5 - 0.5 * creal(ex2 * ey2) / A;
-	return m;
-}
+zp_moments zp_ref_fresnel(const zp_scene *s, uint32_t px, uint32_t py);
 
 /**
  * The standard deviation of the N-sample uniform-random estimator of the
  * pixel mean, sigma_f / sqrt(N), from the exact moments.
  */
-static inline double zp_sigma(zp_moments m, unsigned nsamples)
-{
-	double v = m.mean2 - m.mean * m.mean;
-	return v > 0.0 ? sqrt(v / (double)nsamples) : 0.0;
-}
+double zp_sigma(zp_moments m, unsigned nsamples);
 
-#endif /* EXP_SCENE_ZONEPLATE_H */
+/** The local frequency at the pixel's centre in units of the pixel Nyquist rate. */
+double zp_local_freq(const zp_scene *s, uint32_t px, uint32_t py);
+
+/* The check of zp_reference_image(): GL order, f evaluations, tolerance. */
+#define ZP_CHECK_GL 16u
+#define ZP_CHECK_BUDGET 6.7e7
+#define ZP_CHECK_TOL 1e-8
+
+/** What zp_reference_image() compared. */
+typedef struct zp_check {
+	unsigned sub;     /* sub x sub squares of GL16 per checked pixel */
+	size_t checked;   /* pixels checked */
+	double d_mean;    /* max |GL - Fresnel| of the mean of f */
+	double d_mean2;   /* ... of the mean of f^2 */
+} zp_check;
+
+/**
+ * The reference image: mean[py * w + px] (and mean2[], the mean of f^2, if
+ * not NULL) from the Fresnel product, exact at every frequency, checked
+ * against composite Gauss-Legendre (zp_ref_gl_sub, sub = ceil(K/2)) on
+ * every pixel, or on a spread subset (at least 16 pixels) where that would
+ * cost more than `budget` evaluations of f (ZP_CHECK_BUDGET in the programs). QRT_ERANGE when the two differ by
+ * ZP_CHECK_TOL or more, or a Fresnel value is not a number: no reference
+ * then.
+ */
+int zp_reference_image(const zp_scene *s, double *mean, double *mean2, double budget,
+		       zp_check *chk);
+
+#endif /* SCENES_ZONEPLATE_H */

@@ -336,9 +336,11 @@ int qrt_health_feed(qrt_health *h, const uint64_t *samples, size_t n,
 	 * sample. After an alarm every state restarts, so it does not matter
 	 * that one test may have looked further than the other. */
 	int alarm;
-	size_t a1 = rct_apt(h, samples, n, &alarm);
-	size_t a2 = predict(h, samples, a1 < n ? a1 + 1 : n);
-	size_t used = n;
+	size_t a1, a2, used = n;
+	if (!h || (!samples && n))
+		return QRT_EINVAL;
+	a1 = rct_apt(h, samples, n, &alarm);
+	a2 = predict(h, samples, a1 < n ? a1 + 1 : n);
 	if (a2 < a1) {
 		alarm = QRT_HEALTH_PREDICT;
 		used = a2 + 1;
