@@ -205,17 +205,21 @@ static void details(FILE *f, const struct row *r)
 		for (k = 0; k < 2; k++) {
 			if (k == 1 && !a->sp.bitstring)
 				continue;
+			int shown = 0;
 			fprintf(f, "    %s:\n     ", k ? "on the bits, per sample (x bits)" :
 						   "on the samples, per sample");
 			for (e = 0; e < QRT_SP90B_NEST; e++) {
 				int rc = a->sp.rc[k][e];
+				if (rc > 0)
+					continue; /* not run */
+				if (shown == 5)
+					fprintf(f, "\n     ");
 				if (rc == 0)
 					fprintf(f, " %s %.4f", qrt_sp90b_name(e),
 						a->sp.h[k][e] * (k ? a->est_bits : 1));
-				else if (rc < 0)
+				else
 					fprintf(f, " %s (%s)", qrt_sp90b_name(e), qrt_error_name(rc));
-				if (e == 4)
-					fprintf(f, "\n     ");
+				shown++;
 			}
 			fprintf(f, "\n");
 		}
