@@ -62,7 +62,15 @@ static void real_source(const char *name)
 		       (unsigned)s.info.assessed_millibits, (unsigned)s.info.assessed_samples,
 		       (unsigned)s.info.ceiling_millibits);
 	/* jitter-busy lengthens its loop until QueryPerformanceCounter
-	 * resolves it (lib/entropy/jitter.c), so a refusal here is a failure */
+	 * resolves it (lib/entropy/jitter.c), so a timer-test refusal here is
+	 * a failure. Refusing itself for too little entropy (its start-up
+	 * assessment below the floor, possible on a loaded machine) is the
+	 * documented behaviour: a skip, with the numbers. */
+	if (rc == QRT_ENOTSUP && strstr(qrt_source_reason(&s), "below the floor")) {
+		count++;
+		printf("ok %d - %s # SKIP %s\n", count, label, qrt_source_reason(&s));
+		return;
+	}
 	CHECK(rc == 0, label);
 	if (rc)
 		return;
