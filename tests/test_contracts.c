@@ -73,6 +73,21 @@ static void stats_null(void **state)
 			 QRT_EINVAL);
 	assert_int_equal(qrt_sp90b_estimate(QRT_SP90B_MCV, s, 64, 8, NULL, 0, NULL),
 			 QRT_EINVAL);
+	{
+		/* the assessment: NULL opts is "every estimator", NULL scratch
+		 * is "no scratch" (QRT_ENOSPC) */
+		qrt_sp90b_assessment as;
+		size_t min = 0, worst = qrt_sp90b_assess_scratch_size(64, 8, NULL, &min);
+		void *w = malloc(worst);
+		assert_non_null(w);
+		assert_true(min > 0 && worst >= min);
+		assert_int_equal(qrt_sp90b_assess_scratch_size(64, 8, NULL, NULL), worst);
+		assert_int_equal(qrt_sp90b_assess(NULL, 64, 8, NULL, w, worst, &as), QRT_EINVAL);
+		assert_int_equal(qrt_sp90b_assess(s, 64, 8, NULL, w, worst, NULL), QRT_EINVAL);
+		assert_int_equal(qrt_sp90b_assess(s, 64, 8, NULL, NULL, worst, &as), QRT_ENOSPC);
+		assert_int_equal(qrt_sp90b_assess(s, 64, 8, NULL, w, worst, &as), 0);
+		free(w);
+	}
 	assert_int_equal(qrt_iid_statistics(NULL, 64, t), QRT_EINVAL);
 	assert_int_equal(qrt_iid_statistics(s, 64, NULL), QRT_EINVAL);
 	assert_int_equal(qrt_iid_permutation(NULL, 64, 10, 1, scr, &ir), QRT_EINVAL);
@@ -326,6 +341,8 @@ static void entropy_null(void **state)
 	assert_int_equal(qrt_health_feed(NULL, raw, 8, &used), QRT_EINVAL);
 	assert_int_equal(qrt_health_feed(&h, NULL, 8, &used), QRT_EINVAL);
 	assert_int_equal(qrt_health_feed(&h, NULL, 0, &used), 0);
+	assert_int_equal(qrt_health_predict_cutoffs(4000, 20, NULL, &cut), QRT_EINVAL);
+	assert_int_equal(qrt_health_predict_cutoffs(4000, 20, &cut, NULL), QRT_EINVAL);
 	assert_int_equal(qrt_source_probe(NULL, &mc, reason, sizeof reason), QRT_EINVAL);
 	assert_int_equal(qrt_source_open(NULL, &mock_backend, &mc, ctx, csz, 0), QRT_EINVAL);
 	assert_int_equal(qrt_source_open(&src, NULL, &mc, ctx, csz, 0), QRT_EINVAL);
@@ -347,6 +364,8 @@ static void entropy_null(void **state)
 	assert_int_equal(qrt_pool_read(&pool, NULL, 8), QRT_EINVAL);
 	assert_int_equal(qrt_pool_seed_mwc(NULL, &g), QRT_EINVAL);
 	assert_int_equal(qrt_pool_seed_mwc(&pool, NULL), QRT_EINVAL);
+	assert_int_equal(qrt_pool_set_min(NULL, 1), QRT_EINVAL);
+	assert_int_equal(qrt_pool_changes(NULL), 0);
 	qrt_source_close(&src);
 	memset(&hk, 0, sizeof hk);
 	assert_int_equal(qrt_fwh_read_bytes(NULL, out, 8, &polls), QRT_EINVAL);

@@ -23,7 +23,9 @@ static int failures, count;
 		}                                                             \
 	} while (0)
 
-static qrt_source_ctx_word mem[256];
+/* room for every backend's context (jitter-busy's holds its start-up
+ * assessment's scratch, about 3.4 MB) */
+static qrt_source_ctx_word mem[(4u << 20) / sizeof(qrt_source_ctx_word)];
 
 static int all_zero(const void *p, size_t n)
 {
@@ -54,15 +56,19 @@ static void real_source(const char *name)
 	rc = qrt_source_open(&s, b, NULL, mem, sizeof mem, 0);
 	snprintf(label, sizeof label, "%s open + 1024-sample start-up test (%s)", name,
 		 rc ? qrt_source_reason(&s) : "passed");
-	/* A busy loop of 32768 iterations sometimes spans too few ticks of
-	 * Wine's 10 MHz QueryPerformanceCounter on a quiet machine; the timer
-	 * test then refuses the source, which is its documented behaviour (the
-	 * refusal itself is tested with fake clocks below). Only that refusal
-	 * is a skip; any other failure still fails. */
-	if (rc == QRT_ENOTSUP && !strcmp(name, "jitter-busy") &&
-	    strstr(qrt_source_reason(&s), "timer test")) {
+	if (rc == 0 && s.info.assessed_by >= 0)
+		printf("# %s: claims %u millibits: a quarter of %u (start-up assessment, %u samples), "
+		       "ceiling %u\n", name, (unsigned)s.info.h_millibits,
+		       (unsigned)s.info.assessed_millibits, (unsigned)s.info.assessed_samples,
+		       (unsigned)s.info.ceiling_millibits);
+	/* jitter-busy lengthens its loop until QueryPerformanceCounter
+	 * resolves it (lib/entropy/jitter.c), so a timer-test refusal here is
+	 * a failure. Refusing itself for too little entropy (its start-up
+	 * assessment below the floor, possible on a loaded machine) is the
+	 * documented behaviour: a skip, with the numbers. */
+	if (rc == QRT_ENOTSUP && strstr(qrt_source_reason(&s), "below the floor")) {
 		count++;
-		printf("ok %d - %s # SKIP timer too coarse on this machine\n", count, label);
+		printf("ok %d - %s # SKIP %s\n", count, label, qrt_source_reason(&s));
 		return;
 	}
 	CHECK(rc == 0, label);
@@ -104,9 +110,54 @@ static int mock_now(void *user, uint64_t *t)
 	return 0;
 }
 
-static void no_wait(void *user)
+static void no_wait(void *user, uint32_t loops)
 {
 	(void)user;
+	(void)loops;
+}
+
+/* 10 MHz ticks, 100 loop iterations per tick plus a little noise: the
+ * busy loop must grow from 1024 iterations (10 ticks) until the timer test
+ * passes, as it must on Wine's QueryPerformanceCounter. */
+struct coarse_clock {
+	uint64_t t, waits;
+	uint32_t max_loops;
+};
+
+static int coarse_now(void *user, uint64_t *t)
+{
+	*t = ((struct coarse_clock *)user)->t;
+	return 0;
+}
+
+static void coarse_wait(void *user, uint32_t loops)
+{
+	struct coarse_clock *m = (struct coarse_clock *)user;
+	uint64_t z = (++m->waits) * 0x9E3779B97F4A7C15ull;
+	z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+	z ^= z >> 27;
+	if (loops > m->max_loops)
+		m->max_loops = loops;
+	m->t += loops / 100u + (loops >= 800u ? z % (loops / 800u + 1u) : 0u);
+}
+
+static void coarse_busy(void)
+{
+	struct coarse_clock m;
+	struct qrt_jitter_config c;
+	qrt_source s;
+	char label[160];
+	int rc;
+	memset(&c, 0, sizeof c);
+	memset(&m, 0, sizeof m);
+	c.now = coarse_now;
+	c.wait = coarse_wait;
+	c.user = &m;
+	rc = qrt_source_open(&s, &qrt_backend_jitter_busy, &c, mem, sizeof mem, 0);
+	snprintf(label, sizeof label, "busy loop grows on a 10 MHz clock to %u iterations (%s)",
+		 (unsigned)m.max_loops, rc ? qrt_source_reason(&s) : "opened");
+	CHECK(rc == 0 && m.max_loops >= 8192u, label);
+	qrt_source_close(&s);
 }
 
 static void mock_clocks(void)
@@ -119,6 +170,7 @@ static void mock_clocks(void)
 		qrt_source s;
 		char label[160];
 		int rc;
+		memset(&c, 0, sizeof c);
 		memset(&m, 0, sizeof m);
 		m.kind = kind;
 		c.now = mock_now;
@@ -135,9 +187,10 @@ static void mock_clocks(void)
 		qrt_source s;
 		uint64_t raw[64];
 		int rc;
+		memset(&c, 0, sizeof c);
 		memset(&m, 0, sizeof m);
 		m.kind = 2;
-		m.stop_after = 2 * (64 + 1024) + 10;
+		m.stop_after = 2 * (64 + QRT_JITTER_ASSESS_SLEEP + 1024) + 10;
 		c.now = mock_now;
 		c.wait = no_wait;
 		c.user = &m;
@@ -177,6 +230,7 @@ int main(void)
 	real_source("os");
 	real_source("rdrand");
 	mock_clocks();
+	coarse_busy();
 	CHECK(qrt_platform_find("hwrng") == NULL, "no hwrng in a Windows build");
 	printf("1..%d\n", count);
 	return failures;
