@@ -18,7 +18,8 @@ static inline double bench_now_ns(void)
 static inline void bench_keep(uint64_t v)
 {
 	static volatile uint64_t sink;
-	sink ^= v;
+	uint64_t old = sink; /* a read clang counts as a use (it warns on sink ^= v) */
+	sink = old ^ v;
 }
 
 /* Runs body() `reps` times and returns the best (smallest) time per call in
