@@ -365,7 +365,7 @@ static void entropy_null(void **state)
 	assert_int_equal(qrt_pool_seed_mwc(NULL, &g), QRT_EINVAL);
 	assert_int_equal(qrt_pool_seed_mwc(&pool, NULL), QRT_EINVAL);
 	assert_int_equal(qrt_pool_set_min(NULL, 1), QRT_EINVAL);
-	assert_int_equal(qrt_pool_changes(NULL), 0);
+	assert_int_equal(qrt_pool_changes(NULL, NULL, NULL), 0);
 	qrt_source_close(&src);
 	memset(&hk, 0, sizeof hk);
 	assert_int_equal(qrt_fwh_read_bytes(NULL, out, 8, &polls), QRT_EINVAL);

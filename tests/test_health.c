@@ -732,11 +732,17 @@ static void pool_combines_and_reports(void **state)
 	assert_int_equal(qrt_pool_read(&p, out, sizeof out), QRT_EINVAL);
 	assert_int_equal(qrt_pool_add(&p, &sa), 0);
 	assert_int_equal(qrt_pool_add(&p, &sb), 0);
-	assert_int_equal(qrt_pool_changes(&p), 0);
+	assert_int_equal(qrt_pool_changes(&p, NULL, NULL), 0);
 	assert_int_equal(qrt_pool_read(&p, out, sizeof out), 0);
 	/* b left (EIO): reported once */
-	assert_int_equal(qrt_pool_changes(&p), 2);
-	assert_int_equal(qrt_pool_changes(&p), 0);
+	{
+		uint32_t left = 99, back = 99;
+		assert_int_equal(qrt_pool_changes(&p, &left, &back), 2);
+		assert_int_equal(left, 2);
+		assert_int_equal(back, 0);
+		assert_int_equal(p.left_status[1], QRT_EIO);
+	}
+	assert_int_equal(qrt_pool_changes(&p, NULL, NULL), 0);
 	assert_non_null(strstr(qrt_source_reason(p.src[1]), "I/O error"));
 	/* only a delivered: SHA-256("mock\0" || block of a) */
 	assert_int_equal(p.contributed_mask, 1);
@@ -761,7 +767,7 @@ static void pool_combines_and_reports(void **state)
 	memset(out, CANARY, sizeof out);
 	assert_int_equal(qrt_pool_read(&p, out, sizeof out), QRT_ENODEV);
 	assert_true(all_zero(out, sizeof out));
-	assert_int_equal(qrt_pool_changes(&p), 0);
+	assert_int_equal(qrt_pool_changes(&p, NULL, NULL), 0);
 	assert_int_equal(qrt_pool_set_min(&p, 1), 0);
 	g.x = 1;
 	g.c = 2;
@@ -775,8 +781,13 @@ static void pool_combines_and_reports(void **state)
 		assert_int_equal(qrt_pool_seed_mwc(&p, &g), QRT_ENODEV);
 		assert_memory_equal(&before, &g, sizeof g);
 	}
-	assert_int_equal(qrt_pool_changes(&p), 1);
-	assert_int_equal(qrt_pool_changes(NULL), 0);
+	assert_int_equal(qrt_pool_changes(&p, NULL, NULL), 1);
+	{
+		uint32_t left = 99, back = 99;
+		assert_int_equal(qrt_pool_changes(NULL, &left, &back), 0);
+		assert_int_equal(left, 0);
+		assert_int_equal(back, 0);
+	}
 	qrt_source_close(&sb);
 }
 
@@ -799,15 +810,57 @@ static void pool_source_leaves_and_returns(void **state)
 	assert_int_equal(qrt_pool_add(&p, &sb), 0);
 	assert_int_equal(qrt_pool_read(&p, out, sizeof out), 0); /* b: 80 good samples */
 	assert_int_equal(p.contributed_mask, 3);
-	assert_int_equal(qrt_pool_changes(&p), 0);
+	assert_int_equal(qrt_pool_changes(&p, NULL, NULL), 0);
 	assert_int_equal(qrt_pool_read(&p, out, sizeof out), 0); /* b: the glitch */
 	assert_int_equal(p.contributed_mask, 1);
 	assert_int_equal(p.status[1], QRT_EHEALTH_INTERMITTENT);
-	assert_int_equal(qrt_pool_changes(&p), 2);
+	{
+		uint32_t left, back;
+		assert_int_equal(qrt_pool_changes(&p, &left, &back), 2);
+		assert_int_equal(left, 2);
+		assert_int_equal(back, 0);
+	}
 	assert_int_equal(qrt_pool_read(&p, out, sizeof out), 0); /* b: re-test, back */
 	assert_int_equal(p.contributed_mask, 3);
-	assert_int_equal(qrt_pool_changes(&p), 2);
-	assert_int_equal(qrt_pool_changes(&p), 0);
+	{
+		uint32_t left, back;
+		assert_int_equal(qrt_pool_changes(&p, &left, &back), 2);
+		assert_int_equal(left, 0);
+		assert_int_equal(back, 2);
+	}
+	assert_int_equal(qrt_pool_changes(&p, NULL, NULL), 0);
+	qrt_source_close(&sa);
+	qrt_source_close(&sb);
+}
+
+/* The same glitch inside one read of many blocks: the departure is not
+ * lost because the source is back by the read's end; both are reported,
+ * with the departure's error. */
+static void pool_leave_and_return_in_one_read(void **state)
+{
+	struct mock_config a = cfg8(MOCK_NONE, 0), b = cfg8(MOCK_GLITCH, 1024 + 100);
+	qrt_source sa, sb;
+	qrt_pool p;
+	uint8_t out[32 * 8];
+	uint32_t left, back;
+	(void)state;
+	b.seed = 9;
+	b.fault_len = 9;
+	assert_int_equal(open_mock(&sa, &a), 0);
+	assert_int_equal(qrt_source_open(&sb, &mock_backend, &b, ctx2, sizeof ctx2, 0), 0);
+	qrt_pool_init(&p);
+	assert_int_equal(qrt_pool_add(&p, &sa), 0);
+	assert_int_equal(qrt_pool_add(&p, &sb), 0);
+	assert_int_equal(qrt_pool_read(&p, out, sizeof out), 0); /* 8 blocks: glitch, back */
+	assert_int_equal(p.contributed_mask, 3);
+	assert_int_equal(qrt_pool_changes(&p, &left, &back), 2);
+	assert_int_equal(left, 2);
+	assert_int_equal(back, 2);
+	assert_int_equal(p.left_status[1], QRT_EHEALTH_INTERMITTENT);
+	assert_non_null(strstr(qrt_source_reason(p.src[1]), "test"));
+	assert_int_equal(qrt_pool_changes(&p, &left, &back), 0);
+	assert_int_equal(left, 0);
+	assert_int_equal(back, 0);
 	qrt_source_close(&sa);
 	qrt_source_close(&sb);
 }
@@ -844,6 +897,7 @@ int main(void)
 		cmocka_unit_test(pack_widths),
 		cmocka_unit_test(pool_combines_and_reports),
 		cmocka_unit_test(pool_source_leaves_and_returns),
+		cmocka_unit_test(pool_leave_and_return_in_one_read),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -214,22 +214,26 @@ static const char *why_one(void *a)
 	return qrt_source_reason(((struct one_arg *)a)->s);
 }
 
-/* Reports each source that left or came back since the last call. */
+/* Reports each source that left or came back since the last call: one line
+ * each, both in one line for a source that did both within one read. */
 static void report_changes(qrt_pool *p)
 {
-	uint32_t ch = qrt_pool_changes(p), i;
+	uint32_t left, back, i;
+	qrt_pool_changes(p, &left, &back);
 	for (i = 0; i < p->n; i++) {
-		if (!(ch >> i & 1u))
+		int l = left >> i & 1u, b = back >> i & 1u, now = p->contributed_mask >> i & 1u;
+		const char *name = p->src[i]->backend->name;
+		if (!l && !b)
 			continue;
-		if (p->contributed_mask >> i & 1u)
-			fprintf(stderr, "qrt: entropy: pool: %s is back; %u of %u sources deliver "
-					"(at least %u needed)\n", p->src[i]->backend->name,
-				qrt_pool_contributors(p), (unsigned)p->n, (unsigned)p->min_sources);
+		fprintf(stderr, "qrt: entropy: pool: %s ", name);
+		if (l)
+			fprintf(stderr, "left: %s (%s)%s", qrt_source_reason(p->src[i]),
+				qrt_error_name(p->left_status[i]),
+				b ? (now ? ", and is back" : ", came back and is out again") : "");
 		else
-			fprintf(stderr, "qrt: entropy: pool: %s left: %s (%s); %u of %u sources "
-					"deliver (at least %u needed)\n", p->src[i]->backend->name,
-				qrt_source_reason(p->src[i]), qrt_error_name(p->status[i]),
-				qrt_pool_contributors(p), (unsigned)p->n, (unsigned)p->min_sources);
+			fprintf(stderr, "is back");
+		fprintf(stderr, "; %u of %u sources deliver (at least %u needed)\n",
+			qrt_pool_contributors(p), (unsigned)p->n, (unsigned)p->min_sources);
 	}
 }
 
@@ -263,7 +267,7 @@ static int run_pool(uint64_t bytes, uint32_t min_sources)
 {
 	static struct opened_ o[NNAMES];
 	qrt_pool pool;
-	char used[256] = "", skipped[1024] = "";
+	char used[256] = "", skipped[2048] = "";
 	size_t i;
 	unsigned present = 0;
 	int status;
@@ -286,8 +290,10 @@ static int run_pool(uint64_t bytes, uint32_t min_sources)
 		if (!b || qrt_source_probe(b, NULL, why, sizeof why))
 			continue;
 		if (open_one(&o[i], b)) {
+			/* the reason names the source ("jitter-busy: start-up ...") */
+			const char *r = qrt_source_reason(&o[i].src);
 			snprintf(skipped + strlen(skipped), sizeof skipped - strlen(skipped),
-				 "; %s failed to open", names[i]);
+				 "; %s failed to open (%s)", names[i], r[0] ? r : "no reason recorded");
 			continue;
 		}
 		qrt_pool_add(&pool, &o[i].src);

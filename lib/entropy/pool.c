@@ -19,14 +19,19 @@ int qrt_pool_set_min(qrt_pool *p, uint32_t min_sources)
 	return 0;
 }
 
-uint32_t qrt_pool_changes(qrt_pool *p)
+uint32_t qrt_pool_changes(qrt_pool *p, uint32_t *left, uint32_t *back)
 {
-	uint32_t m;
-	if (!p)
-		return 0;
-	m = p->changed_mask;
-	p->changed_mask = 0;
-	return m;
+	uint32_t l = 0, b = 0;
+	if (p) {
+		l = p->left_mask;
+		b = p->back_mask;
+		p->left_mask = p->back_mask = 0;
+	}
+	if (left)
+		*left = l;
+	if (back)
+		*back = b;
+	return l | b;
 }
 
 int qrt_pool_add(qrt_pool *p, qrt_source *s)
@@ -59,7 +64,7 @@ static int pool_block(qrt_pool *p, uint8_t digest[QRT_SHA256_SIZE])
 {
 	uint8_t part[QRT_SHA256_SIZE];
 	qrt_sha256 h;
-	uint32_t i, got = 0;
+	uint32_t i, got = 0, gone;
 	qrt_sha256_init(&h);
 	p->contributed_mask = 0;
 	for (i = 0; i < p->n; i++) {
@@ -74,7 +79,12 @@ static int pool_block(qrt_pool *p, uint8_t digest[QRT_SHA256_SIZE])
 		got++;
 	}
 	qrt_wipe(part, sizeof part);
-	p->changed_mask |= p->delivering_mask ^ p->contributed_mask;
+	gone = p->delivering_mask & ~p->contributed_mask;
+	for (i = 0; i < p->n; i++)
+		if (gone >> i & 1u)
+			p->left_status[i] = p->status[i];
+	p->left_mask |= gone;
+	p->back_mask |= p->contributed_mask & ~p->delivering_mask;
 	p->delivering_mask = p->contributed_mask;
 	if (got < p->min_sources || got == 0) {
 		qrt_wipe(&h, sizeof h);

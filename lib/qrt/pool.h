@@ -14,7 +14,8 @@
  * read fails with QRT_ENODEV and nothing is written. A source that leaves
  * (fails, or a failed one delivers again) is never silent:
  * contributed_mask and status[] say who fed the last block and why the
- * others did not, and qrt_pool_changes() returns each change once.
+ * others did not, and qrt_pool_changes() returns each departure and each
+ * return once, a source that left and came back within one read both.
  */
 #ifndef QRT_POOL_H
 #define QRT_POOL_H
@@ -37,7 +38,9 @@ typedef struct qrt_pool {
 	uint32_t n;
 	uint32_t contributed_mask;  /**< bit i: src[i] fed the last block */
 	uint32_t min_sources;       /**< blocks need at least this many (>= 1) */
-	uint32_t changed_mask;      /**< sources whose delivering changed, not yet reported */
+	uint32_t left_mask;         /**< sources that stopped delivering, not yet reported */
+	uint32_t back_mask;         /**< sources that delivered again, not yet reported */
+	int left_status[QRT_POOL_MAX]; /**< the error of each source's last departure */
 	uint32_t delivering_mask;   /**< sources that delivered their last block
 				       (set for a source when it is added) */
 } qrt_pool;
@@ -52,12 +55,15 @@ QRT_API void qrt_pool_init(qrt_pool *p);
 QRT_API int qrt_pool_set_min(qrt_pool *p, uint32_t min_sources);
 
 /**
- * The sources whose delivering changed since the last call (bit i: src[i]
- * failed to deliver a block after delivering, or delivered again after
- * failing), and clears them. For each, status[i] and qrt_source_reason()
- * say why. 0 for NULL.
+ * What changed since the last call, and clears it: bit i of *left (if not
+ * NULL) when src[i] failed to deliver a block after delivering, with
+ * left_status[i] the error of its last departure and qrt_source_reason()
+ * its text; bit i of *back when it delivered again after failing. A source
+ * that left and came back since the last call (one read can span many
+ * blocks) is in both; contributed_mask says where it is now. Returns
+ * *left | *back; 0 (and both 0) for NULL p.
  */
-QRT_API uint32_t qrt_pool_changes(qrt_pool *p);
+QRT_API uint32_t qrt_pool_changes(qrt_pool *p, uint32_t *left, uint32_t *back);
 
 /**
  * Adds an opened source. Returns QRT_ENOSPC when the pool is full,
