@@ -47,8 +47,9 @@ static void usage(FILE *f)
 
 static int usage_error(const char *msg, const char *arg)
 {
-	fprintf(stderr, "qrt-selftest: %s%s%s\n", msg, arg ? " " : "", arg ? arg : "");
-	fprintf(stderr, "try 'qrt-selftest --help'\n");
+	/* one line, as every tool's usage error (the hint on it, as qrt's) */
+	fprintf(stderr, "qrt-selftest: %s%s%s (try 'qrt-selftest --help')\n", msg, arg ? " " : "",
+		arg ? arg : "");
 	return 2;
 }
 

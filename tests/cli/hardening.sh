@@ -136,9 +136,27 @@ if $SELF --file "$T/short" --json | grep -q '"verdict": "SHORT"'; then
 	bad "2504 bytes (one rngtest block) is still SHORT"
 fi
 
-# ---- write errors: one line on stderr naming the output, exit non-zero -----
 $QRT sample random -n 20 --seed 1 > "$T/pts"
 $QRT mwc --raw --bytes 10000 > "$T/mwc10k"
+# ---- usage errors: exit 2 and one line on stderr -------------------------
+# usage1 CMD...: exit 2, exactly one stderr line, nothing on stdout
+usage1() {
+	n=$((n + 1))
+	"$@" > "$T/out" 2> "$T/err"; rc=$?
+	if [ "$rc" -ne 2 ] || [ "$(wc -l < "$T/err")" -ne 1 ] || [ -s "$T/out" ]; then
+		bad "$*: exit $rc, want 2 with one stderr line: $(cat "$T/err")"
+	fi
+}
+usage1 $SELF --bits 0 --file "$T/mwc10k"
+usage1 $SELF --bits 9 --file "$T/mwc10k"
+usage1 $SELF --samples abc
+usage1 $SELF --samples 0
+usage1 $SELF --no-such-option
+usage1 $QRT entropy --source no-such-source --bytes 8
+usage1 $QRT entropy --source pool --min-sources 0 --bytes 8
+usage1 $QRT entropy --source pool --min-sources 99 --bytes 8
+
+# ---- write errors: one line on stderr naming the output, exit non-zero -----
 # full CMD...: CMD > /dev/full must exit non-zero with exactly one stderr line
 full() {
 	n=$((n + 1))
