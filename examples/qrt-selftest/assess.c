@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /* qrt-selftest: the batteries over a buffer (see assess.h). */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -78,11 +79,19 @@ int assess_estimators(struct assessment *a, const uint8_t *s, size_t n,
 	free(scr);
 	progress(o, NULL, 1.0);
 	if (rc == QRT_ENOSPC) {
-		*why = "MultiMMC/LZ78Y tables outgrew the 128 MiB cap";
+		static char msg[96];
+		snprintf(msg, sizeof msg, "MultiMMC/LZ78Y tables outgrew their %zu MiB of scratch",
+			 size >> 20);
+		*why = msg;
 		return -1;
 	}
-	if (rc)
-		return 0;
+	if (rc) { /* never hidden: a source or file then fails with the reason */
+		static char msg[96];
+		snprintf(msg, sizeof msg, "the SP 800-90B assessment refused %zu samples: %s", n,
+			 qrt_strerror(rc));
+		*why = msg;
+		return -1;
+	}
 	a->est_run = 1;
 	a->h_min = a->sp.h_assessed;
 	a->h_min_est = a->sp.lowest;
