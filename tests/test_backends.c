@@ -520,6 +520,17 @@ static void jitter_timer_refused(void **state)
 	}
 }
 
+/* A clock that ticks 10 times per busy loop whatever its length: no
+ * length resolves it, so the loop doubles to its limit and is refused. */
+static void ten_tick_wait(void *user, uint32_t loops)
+{
+	struct coarse_clock *m = (struct coarse_clock *)user;
+	m->last_loops = loops;
+	if (loops > m->max_loops)
+		m->max_loops = loops;
+	m->t += 10;
+}
+
 static void jitter_busy_adapts_to_coarse_clock(void **state)
 {
 	struct coarse_clock m;
@@ -543,11 +554,19 @@ static void jitter_busy_adapts_to_coarse_clock(void **state)
 	assert_int_equal(qrt_source_read_raw(&s, raw, N_OF(raw)), 0);
 	assert_int_equal(m.last_loops, m.max_loops);
 	qrt_source_close(&s);
-	/* a clock that never resolves any loop length is still refused */
+	/* a clock that does not advance is refused at the first delta */
 	memset(&m, 0, sizeof m);
 	c.wait = no_wait;
 	assert_int_equal(open_b(&s, &qrt_backend_jitter_busy, &c), QRT_ENOTSUP);
 	assert_non_null(strstr(qrt_source_reason(&s), "stuck timer"));
+	qrt_source_close(&s);
+	/* a clock that never resolves any loop length: every doubling is
+	 * tried, then it is refused, naming the longest loop */
+	memset(&m, 0, sizeof m);
+	c.wait = ten_tick_wait;
+	assert_int_equal(open_b(&s, &qrt_backend_jitter_busy, &c), QRT_ENOTSUP);
+	assert_int_equal(m.max_loops, 1024u << QRT_JITTER_BUSY_DOUBLINGS);
+	assert_non_null(strstr(qrt_source_reason(&s), "with loops up to 4194304 iterations"));
 	qrt_source_close(&s);
 }
 
