@@ -246,11 +246,12 @@ static size_t first_alarm(int kind, uint32_t h_milli, int *alarm, uint32_t *whic
 
 static void predict_catches_patterns(void **state)
 {
-	static const struct { int kind; uint32_t h; uint32_t pred; } cases[] = {
-		{ PAT_MOD9, 4000, QRT_PREDICT_SUCCESSOR },
-		{ PAT_ALTERNATE, 500, QRT_PREDICT_SUCCESSOR },
-		{ PAT_PERIOD3, 2000, QRT_PREDICT_SUCCESSOR },
-		{ PAT_PERIOD3_REPEAT, 2000, QRT_PREDICT_PAIR },
+	/* at: the sample that raises the alarm, as docs/entropy.md quotes it */
+	static const struct { int kind; uint32_t h; uint32_t pred; size_t at; } cases[] = {
+		{ PAT_MOD9, 4000, QRT_PREDICT_SUCCESSOR, 22 },
+		{ PAT_ALTERNATE, 500, QRT_PREDICT_SUCCESSOR, 93 },
+		{ PAT_PERIOD3, 2000, QRT_PREDICT_SUCCESSOR, 27 },
+		{ PAT_PERIOD3_REPEAT, 2000, QRT_PREDICT_PAIR, 28 },
 	};
 	static const uint32_t counter_claims[] = { 8000, 6000, 4000, 2000, 1000, 500,
 						   100, 20, 12, 11 };
@@ -262,7 +263,7 @@ static void predict_catches_patterns(void **state)
 		used = first_alarm(cases[k].kind, cases[k].h, &alarm, &which);
 		assert_int_equal(alarm, QRT_HEALTH_PREDICT);
 		assert_int_equal(which, cases[k].pred);
-		assert_true(used <= QRT_HEALTH_PREDICT_WINDOW);
+		assert_int_equal(used, cases[k].at);
 	}
 	/* a byte counter, down to 11 millibits (R = 4091) */
 	for (k = 0; k < sizeof counter_claims / sizeof counter_claims[0]; k++) {
@@ -489,8 +490,6 @@ static void stuck_midstream(void **state)
 	qrt_source_close(&s);
 }
 
-/* A short glitch: intermittent, then after a clean start-up test the source
- * delivers again, starting after the re-test's 1024 discarded samples. */
 /* A counter passes the RCT and APT; the predictor test sees it in the
  * wrapper as any other alarm: intermittent, then permanent in the re-test. */
 static void counter_midstream(void **state)
@@ -510,6 +509,8 @@ static void counter_midstream(void **state)
 	qrt_source_close(&s);
 }
 
+/* A short glitch: intermittent, then after a clean start-up test the source
+ * delivers again, starting after the re-test's 1024 discarded samples. */
 static void glitch_recovers(void **state)
 {
 	struct mock_config c = cfg8(MOCK_GLITCH, 1024 + 50);
