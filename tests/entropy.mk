@@ -63,7 +63,7 @@ entropy-cli: $(B)/qrt$(EXE)
 	@TEST_WRAPPER="$(TEST_WRAPPER)" sh tests/entropy_cli.sh ./$(B)/qrt$(EXE)
 
 # What each source's claim rests on: 10^6-sample assessments of every
-# present source (about 45 minutes: the sleep-jitter source gives ~700
+# present source (about 80 minutes here: the sleep-jitter source gives ~700
 # samples/s). Writes the markdown table of docs/entropy.md, "Claims".
 # CLAIM_REPS runs of the fast sources, CLAIM_SLOW_REPS of hwrng and jitter.
 CLAIM_REPS ?= 10
