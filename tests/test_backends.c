@@ -20,7 +20,9 @@
 #define N_OF(a) (sizeof(a) / sizeof((a)[0]))
 #define CANARY 0xA5
 
-static qrt_source_ctx_word mem[512];
+/* room for every backend's context: the jitter sources hold their start-up
+ * assessment's scratch (about 3.4 MB for jitter-busy) */
+static qrt_source_ctx_word mem[(4u << 20) / sizeof(qrt_source_ctx_word)];
 
 static void skip_because(const char *what, const char *reason)
 {
@@ -282,7 +284,12 @@ static long fake_read(void *user, int fd, void *buf, size_t n)
 	if (d->good >= 0 && (long)n > d->good - d->delivered)
 		n = (size_t)(d->good - d->delivered);
 	for (i = 0; i < n; i++) {
+		/* SplitMix64 of the position: a Weyl sequence alone (k times the
+		 * golden ratio) steps by nearly the same amount each byte, which
+		 * the predictor test rightly refuses */
 		uint64_t z = (uint64_t)(d->delivered + (long)i + 1) * UINT64_C(0x9E3779B97F4A7C15);
+		z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
+		z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
 		b[i] = (unsigned char)(z >> 56);
 	}
 	d->delivered += (long)n;
@@ -450,9 +457,41 @@ static int mock_now(void *user, uint64_t *t)
 	return 0;
 }
 
-static void no_wait(void *user)
+static void no_wait(void *user, uint32_t loops)
 {
 	(void)user;
+	(void)loops;
+}
+
+/* A 10 MHz clock (QueryPerformanceCounter's usual rate) timing a busy loop
+ * of which 100 iterations take one tick, with a little noise: the first
+ * loop (1024 iterations, about 10 ticks) is too short to resolve, so the
+ * backend must lengthen it until the timer test passes. */
+struct coarse_clock {
+	uint64_t t, calls;
+	uint32_t last_loops, max_loops;
+	uint64_t waits;
+};
+
+static int coarse_now(void *user, uint64_t *t)
+{
+	struct coarse_clock *m = (struct coarse_clock *)user;
+	m->calls++;
+	*t = m->t;
+	return 0;
+}
+
+static void coarse_wait(void *user, uint32_t loops)
+{
+	struct coarse_clock *m = (struct coarse_clock *)user;
+	uint64_t z = (++m->waits) * UINT64_C(0x9E3779B97F4A7C15);
+	z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
+	z ^= z >> 27;
+	m->last_loops = loops;
+	if (loops > m->max_loops)
+		m->max_loops = loops;
+	/* loops/100 ticks, plus 0..loops/800 ticks of noise */
+	m->t += loops / 100u + (loops >= 800u ? z % (loops / 800u + 1u) : 0u);
 }
 
 static void jitter_timer_refused(void **state)
@@ -467,6 +506,7 @@ static void jitter_timer_refused(void **state)
 			struct qrt_jitter_config c;
 			qrt_source s;
 			memset(&m, 0, sizeof m);
+			memset(&c, 0, sizeof c);
 			m.kind = kind;
 			c.now = mock_now;
 			c.wait = no_wait;
@@ -480,6 +520,119 @@ static void jitter_timer_refused(void **state)
 	}
 }
 
+/* A clock that ticks 10 times per busy loop whatever its length: no
+ * length resolves it, so the loop doubles to its limit and is refused. */
+static void ten_tick_wait(void *user, uint32_t loops)
+{
+	struct coarse_clock *m = (struct coarse_clock *)user;
+	m->last_loops = loops;
+	if (loops > m->max_loops)
+		m->max_loops = loops;
+	m->t += 10;
+}
+
+static void jitter_busy_adapts_to_coarse_clock(void **state)
+{
+	struct coarse_clock m;
+	struct qrt_jitter_config c;
+	qrt_source s;
+	uint64_t raw[64];
+	int rc;
+	(void)state;
+	memset(&c, 0, sizeof c);
+	memset(&m, 0, sizeof m);
+	c.now = coarse_now;
+	c.wait = coarse_wait;
+	c.user = &m;
+	rc = open_b(&s, &qrt_backend_jitter_busy, &c);
+	if (rc)
+		fail_msg("%s", qrt_source_reason(&s));
+	/* 1024 iterations are 10 ticks: refused before; now the loop grew to
+	 * at least 64 ticks (6400 iterations -> 8192) and stayed there */
+	assert_true(m.max_loops >= 8192u);
+	assert_int_equal(m.last_loops, m.max_loops);
+	assert_int_equal(qrt_source_read_raw(&s, raw, N_OF(raw)), 0);
+	assert_int_equal(m.last_loops, m.max_loops);
+	qrt_source_close(&s);
+	/* a clock that does not advance is refused at the first delta */
+	memset(&m, 0, sizeof m);
+	c.wait = no_wait;
+	assert_int_equal(open_b(&s, &qrt_backend_jitter_busy, &c), QRT_ENOTSUP);
+	assert_non_null(strstr(qrt_source_reason(&s), "stuck timer"));
+	qrt_source_close(&s);
+	/* a clock that never resolves any loop length: every doubling is
+	 * tried, then it is refused, naming the longest loop */
+	memset(&m, 0, sizeof m);
+	c.wait = ten_tick_wait;
+	assert_int_equal(open_b(&s, &qrt_backend_jitter_busy, &c), QRT_ENOTSUP);
+	assert_int_equal(m.max_loops, 1024u << QRT_JITTER_BUSY_DOUBLINGS);
+	assert_non_null(strstr(qrt_source_reason(&s), "with loops up to 4194304 iterations"));
+	qrt_source_close(&s);
+}
+
+/* The claim the jitter sources settle at open: a clock whose deltas' low
+ * byte is uniform assesses at 3-8 bits on the 1024 start-up samples, so the
+ * claim is a quarter of it (the sleep variant's ceiling of 2 bits does not
+ * bind), or the configured ceiling when that is lower; a clock whose deltas
+ * repeat with period 64 passes the timer test (64 distinct low bytes) but
+ * assesses near 0 and is refused with the numbers. */
+struct pattern_clock {
+	uint64_t t, calls;
+	int kind; /* 0: uniform low bytes; 1: period 64 */
+};
+
+static int pattern_now(void *user, uint64_t *t)
+{
+	struct pattern_clock *m = (struct pattern_clock *)user;
+	uint64_t k = m->calls++, z;
+	if (k % 2 == 1) { /* the end of a delta: advance by the next one */
+		uint64_t i = k / 2;
+		z = (i + 1) * UINT64_C(0x9E3779B97F4A7C15);
+		z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
+		z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
+		z ^= z >> 31;
+		m->t += 1000000u + (m->kind == 0 ? (z & 255u) : 256u + (i % 64u) * 3u);
+	}
+	*t = m->t;
+	return 0;
+}
+
+static void jitter_claim_measured(void **state)
+{
+	struct pattern_clock m;
+	struct qrt_jitter_config c;
+	qrt_source s;
+	int k;
+	(void)state;
+	for (k = 0; k < 3; k++) {
+		memset(&m, 0, sizeof m);
+		memset(&c, 0, sizeof c);
+		c.now = pattern_now;
+		c.wait = no_wait;
+		c.user = &m;
+		m.kind = k == 2;
+		if (k == 1)
+			c.ceiling_millibits = 700;
+		if (k < 2) {
+			if (open_b(&s, &qrt_backend_jitter, &c))
+				fail_msg("%s", qrt_source_reason(&s));
+			assert_int_equal(s.info.assessed_samples, QRT_JITTER_ASSESS_SLEEP);
+			assert_true(s.info.assessed_millibits > 3000 && s.info.assessed_millibits < 8000);
+			assert_true(s.info.assessed_by >= 0);
+			assert_int_equal(s.info.ceiling_millibits, k ? 700 : 2000);
+			assert_int_equal(s.info.h_millibits,
+					 k ? 700 : s.info.assessed_millibits / 4);
+			assert_int_equal(s.samples_per_block,
+					 qrt_condition_samples(s.info.h_millibits));
+		} else {
+			assert_int_equal(open_b(&s, &qrt_backend_jitter, &c), QRT_ENOTSUP);
+			assert_non_null(strstr(qrt_source_reason(&s), "start-up assessment: "));
+			assert_non_null(strstr(qrt_source_reason(&s), "below the floor of 0.030"));
+		}
+		qrt_source_close(&s);
+	}
+}
+
 static void jitter_mock_good_then_stops(void **state)
 {
 	struct clock_model m;
@@ -488,10 +641,12 @@ static void jitter_mock_good_then_stops(void **state)
 	uint64_t raw[64];
 	size_t i;
 	(void)state;
+	memset(&c, 0, sizeof c);
 	memset(&m, 0, sizeof m);
 	m.kind = 4;
-	/* two clock reads per sample: calibration 64, start-up 1024, 64 more */
-	m.stop_after = 2 * (64 + 1024 + 64) + 20;
+	/* two clock reads per sample: calibration 64, the start-up assessment,
+	 * the start-up test 1024, 64 more */
+	m.stop_after = 2 * (64 + QRT_JITTER_ASSESS_SLEEP + 1024 + 64) + 20;
 	c.now = mock_now;
 	c.wait = no_wait;
 	c.user = &m;
@@ -551,6 +706,8 @@ int main(void)
 		cmocka_unit_test(hwrng_short_reads_gathered),
 		cmocka_unit_test(jitter_real),
 		cmocka_unit_test(jitter_timer_refused),
+		cmocka_unit_test(jitter_busy_adapts_to_coarse_clock),
+		cmocka_unit_test(jitter_claim_measured),
 		cmocka_unit_test(jitter_mock_good_then_stops),
 		cmocka_unit_test(os_real),
 		cmocka_unit_test(fwh_hosted_refuses),

@@ -11,6 +11,29 @@ void qrt_pool_init(qrt_pool *p)
 	p->min_sources = 1;
 }
 
+int qrt_pool_set_min(qrt_pool *p, uint32_t min_sources)
+{
+	if (!p || min_sources < 1 || min_sources > QRT_POOL_MAX)
+		return QRT_EINVAL;
+	p->min_sources = min_sources;
+	return 0;
+}
+
+uint32_t qrt_pool_changes(qrt_pool *p, uint32_t *left, uint32_t *back)
+{
+	uint32_t l = 0, b = 0;
+	if (p) {
+		l = p->left_mask;
+		b = p->back_mask;
+		p->left_mask = p->back_mask = 0;
+	}
+	if (left)
+		*left = l;
+	if (back)
+		*back = b;
+	return l | b;
+}
+
 int qrt_pool_add(qrt_pool *p, qrt_source *s)
 {
 	if (!p || !s || !s->backend || s->state == QRT_SOURCE_CLOSED)
@@ -19,6 +42,7 @@ int qrt_pool_add(qrt_pool *p, qrt_source *s)
 		return QRT_ENOSPC;
 	p->src[p->n] = s;
 	p->status[p->n] = 0;
+	p->delivering_mask |= (uint32_t)1 << p->n;
 	p->n++;
 	return 0;
 }
@@ -40,7 +64,7 @@ static int pool_block(qrt_pool *p, uint8_t digest[QRT_SHA256_SIZE])
 {
 	uint8_t part[QRT_SHA256_SIZE];
 	qrt_sha256 h;
-	uint32_t i, got = 0;
+	uint32_t i, got = 0, gone;
 	qrt_sha256_init(&h);
 	p->contributed_mask = 0;
 	for (i = 0; i < p->n; i++) {
@@ -55,6 +79,13 @@ static int pool_block(qrt_pool *p, uint8_t digest[QRT_SHA256_SIZE])
 		got++;
 	}
 	qrt_wipe(part, sizeof part);
+	gone = p->delivering_mask & ~p->contributed_mask;
+	for (i = 0; i < p->n; i++)
+		if (gone >> i & 1u)
+			p->left_status[i] = p->status[i];
+	p->left_mask |= gone;
+	p->back_mask |= p->contributed_mask & ~p->delivering_mask;
+	p->delivering_mask = p->contributed_mask;
 	if (got < p->min_sources || got == 0) {
 		qrt_wipe(&h, sizeof h);
 		return QRT_ENODEV;

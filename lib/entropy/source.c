@@ -9,10 +9,17 @@
 /* Samples fetched per backend call inside the core (stack buffer). */
 #define CHUNK 64u
 
+/* The required fields of a backend table (qrt/source.h). */
+static int complete(const qrt_source_backend *b)
+{
+	return b && b->name && b->summary && b->ctx_size > 0 && b->probe &&
+	       b->open && b->read;
+}
+
 int qrt_source_probe(const qrt_source_backend *b, const void *config,
 		     char *reason, size_t reason_len)
 {
-	if (!b || !reason || reason_len == 0)
+	if (!complete(b) || !reason || reason_len == 0)
 		return QRT_EINVAL;
 	reason[0] = '\0';
 	return b->probe(config, reason, reason_len);
@@ -101,22 +108,34 @@ static int fetch(qrt_source *s, uint64_t *buf, size_t n)
 
 static void alarm_reason(qrt_source *s, int alarm, int permanent)
 {
-	set_reason(s, alarm == QRT_HEALTH_RCT
-			      ? "repetition count test: "
-			      : "adaptive proportion test: ");
-	qrti_text_u64(s->reason, sizeof s->reason,
-		      alarm == QRT_HEALTH_RCT ? s->health.rct_cutoff
-					      : s->health.apt_cutoff);
-	qrti_text_cat(s->reason, sizeof s->reason,
-		      alarm == QRT_HEALTH_RCT
-			      ? " identical samples in a row"
-			      : " repeats of one value in a window of ");
-	if (alarm == QRT_HEALTH_APT)
-		qrti_text_u64(s->reason, sizeof s->reason,
-			      s->health.apt_window);
-	qrti_text_cat(s->reason, sizeof s->reason,
-		      permanent ? " during the start-up test (permanent)"
-				: " (intermittent; samples discarded)");
+	char *r = s->reason;
+	size_t cap = sizeof s->reason;
+	if (alarm == QRT_HEALTH_PREDICT) {
+		unsigned k = s->health.pred_alarm & ~QRT_PREDICT_COUNT_FLAG;
+		set_reason(s, "predictor test: the ");
+		qrti_text_cat(r, cap, qrt_health_predictor_name(k));
+		qrti_text_cat(r, cap, " predictor was right ");
+		if (s->health.pred_alarm & QRT_PREDICT_COUNT_FLAG) {
+			qrti_text_u64(r, cap, s->health.pred_count_cutoff);
+			qrti_text_cat(r, cap, " times in a window of ");
+			qrti_text_u64(r, cap, QRT_HEALTH_PREDICT_WINDOW);
+		} else {
+			qrti_text_u64(r, cap, s->health.pred_run_cutoff);
+			qrti_text_cat(r, cap, " times in a row");
+		}
+	} else {
+		set_reason(s, alarm == QRT_HEALTH_RCT ? "repetition count test: "
+						      : "adaptive proportion test: ");
+		qrti_text_u64(r, cap, alarm == QRT_HEALTH_RCT ? s->health.rct_cutoff
+							      : s->health.apt_cutoff);
+		qrti_text_cat(r, cap, alarm == QRT_HEALTH_RCT
+					      ? " identical samples in a row"
+					      : " repeats of one value in a window of ");
+		if (alarm == QRT_HEALTH_APT)
+			qrti_text_u64(r, cap, s->health.apt_window);
+	}
+	qrti_text_cat(r, cap, permanent ? " during the start-up test (permanent)"
+					: " (intermittent; samples discarded)");
 }
 
 /* Start-up test: QRT_HEALTH_STARTUP_SAMPLES samples, all discarded. */
@@ -176,7 +195,7 @@ int qrt_source_open(qrt_source *s, const qrt_source_backend *b,
 	if (!s)
 		return QRT_EINVAL;
 	memset(s, 0, sizeof *s);
-	if (!b || !ctx_mem || b->ctx_size == 0 ||
+	if (!complete(b) || !ctx_mem ||
 	    ((uintptr_t)ctx_mem % QRT_SOURCE_CTX_ALIGN) != 0 ||
 	    alpha_log2 > QRT_HEALTH_ALPHA_LOG2_MAX)
 		return QRT_EINVAL;
@@ -187,6 +206,7 @@ int qrt_source_open(qrt_source *s, const qrt_source_backend *b,
 	}
 	memset(ctx_mem, 0, b->ctx_size);
 	why[0] = '\0';
+	s->info.assessed_by = -1; /* a fixed claim unless open() measures */
 	rc = b->open(ctx_mem, config, &s->info, why, sizeof why);
 	if (rc) {
 		set_reason(s, why[0] ? why : qrt_strerror(rc));
@@ -199,7 +219,9 @@ int qrt_source_open(qrt_source *s, const qrt_source_backend *b,
 			     s->info.h_millibits, alpha_log2);
 	if (rc) {
 		set_reason(s, "backend claims an invalid width or entropy");
-		b->close(ctx_mem);
+		if (b->close)
+			b->close(ctx_mem);
+		qrt_wipe(ctx_mem, b->ctx_size);
 		s->ctx = NULL;
 		return rc;
 	}
@@ -301,7 +323,8 @@ void qrt_source_close(qrt_source *s)
 	if (!s)
 		return;
 	if (s->backend && s->ctx) {
-		s->backend->close(s->ctx);
+		if (s->backend->close)
+			s->backend->close(s->ctx);
 		qrt_wipe(s->ctx, s->backend->ctx_size);
 	}
 	qrt_wipe(&s->health, sizeof s->health);

@@ -4,10 +4,18 @@
  *
  * A pool holds pointers to caller-opened sources. Each pool block is
  * SHA-256 over, for every source that delivers, its name and one
- * 32-byte conditioned (full-entropy) block from it. A source that fails is
- * left out of that block and recorded in status[] (never silently: the
- * caller sees which contributed in contributed_mask); if none delivers, the
- * read fails with QRT_ENODEV and nothing is written.
+ * 32-byte conditioned (full-entropy) block from it.
+ *
+ * What the pool guarantees: every 32-byte block it writes includes a
+ * full-entropy block (320 bits of claimed min-entropy, conditioned) from
+ * each of at least min_sources sources (qrt_pool_set_min(), default 1) that
+ * passed their health tests for that block; a source that fails is left
+ * out, and never replaced by anything weaker. Fewer than min_sources: the
+ * read fails with QRT_ENODEV and nothing is written. A source that leaves
+ * (fails, or a failed one delivers again) is never silent:
+ * contributed_mask and status[] say who fed the last block and why the
+ * others did not, and qrt_pool_changes() returns each departure and each
+ * return once, a source that left and came back within one read both.
  */
 #ifndef QRT_POOL_H
 #define QRT_POOL_H
@@ -30,10 +38,32 @@ typedef struct qrt_pool {
 	uint32_t n;
 	uint32_t contributed_mask;  /**< bit i: src[i] fed the last block */
 	uint32_t min_sources;       /**< blocks need at least this many (>= 1) */
+	uint32_t left_mask;         /**< sources that stopped delivering, not yet reported */
+	uint32_t back_mask;         /**< sources that delivered again, not yet reported */
+	int left_status[QRT_POOL_MAX]; /**< the error of each source's last departure */
+	uint32_t delivering_mask;   /**< sources that delivered their last block
+				       (set for a source when it is added) */
 } qrt_pool;
 
 /** Empties the pool; min_sources = 1. */
 QRT_API void qrt_pool_init(qrt_pool *p);
+
+/**
+ * Sets the least number of sources each block must include (1 ..
+ * QRT_POOL_MAX). Returns QRT_EINVAL outside that range (p unchanged).
+ */
+QRT_API int qrt_pool_set_min(qrt_pool *p, uint32_t min_sources);
+
+/**
+ * What changed since the last call, and clears it: bit i of *left (if not
+ * NULL) when src[i] failed to deliver a block after delivering, with
+ * left_status[i] the error of its last departure and qrt_source_reason()
+ * its text; bit i of *back when it delivered again after failing. A source
+ * that left and came back since the last call (one read can span many
+ * blocks) is in both; contributed_mask says where it is now. Returns
+ * *left | *back; 0 (and both 0) for NULL p.
+ */
+QRT_API uint32_t qrt_pool_changes(qrt_pool *p, uint32_t *left, uint32_t *back);
 
 /**
  * Adds an opened source. Returns QRT_ENOSPC when the pool is full,

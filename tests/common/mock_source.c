@@ -86,6 +86,9 @@ static int mock_read(void *ctx, uint64_t *samples, size_t n, char *reason,
 				if (k < c->fault_at + c->fault_len)
 					v = 0x5A & mask_of(c->sample_bits);
 				break;
+			case MOCK_COUNTER:
+				v = k & mask_of(c->sample_bits);
+				break;
 			case MOCK_WIDE:
 				if (k == c->fault_at)
 					v |= (uint64_t)1 << c->sample_bits;
@@ -117,18 +120,12 @@ static int mock_read(void *ctx, uint64_t *samples, size_t n, char *reason,
 	return 0;
 }
 
-static void mock_close(void *ctx)
-{
-	(void)ctx;
-}
-
 const qrt_source_backend mock_backend = {
-	"mock",
-	"scripted test source",
-	{ 8, 4000 },
-	sizeof(struct mock_ctx),
-	mock_probe,
-	mock_open,
-	mock_read,
-	mock_close,
+	.name = "mock",
+	.summary = "scripted test source",
+	.claim = { .sample_bits = 8, .h_millibits = 4000 },
+	.ctx_size = sizeof(struct mock_ctx),
+	.probe = mock_probe,
+	.open = mock_open,
+	.read = mock_read,
 };
