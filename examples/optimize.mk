@@ -5,12 +5,14 @@
 # (about 20 minutes at OPT_COST_SCALE=1, most of it for N = 4096 and the
 # 100-seed references). Both run under nice.
 OPT_SCALE ?= 1
+# sizes kept as shipped: the talk's Nelder-Mead patterns (docs/discrepancy.md)
+OPT_KEEP ?= 4,8,16,64
 OPT_COST_SCALE ?= 1
 DEB_PACKAGES += gnuplot-nox
 
 .PHONY: optimized-tables optimize-cost
 optimized-tables: $(B)/optimize-patterns$(EXE)
-	nice $(B)/optimize-patterns$(EXE) tables lib/sampling/optimized_tables.c $(OPT_SCALE) | tee $(B)/optimized-tables.md
+	nice $(B)/optimize-patterns$(EXE) tables lib/sampling/optimized_tables.c $(OPT_SCALE) $(OPT_KEEP) | tee $(B)/optimized-tables.md
 
 optimize-cost: $(B)/optimize-patterns$(EXE)
 	@mkdir -p docs/img

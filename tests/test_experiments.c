@@ -663,7 +663,7 @@ static void randomizations_keep_structure(void **state)
 		/* the sampler's techniques: pixel and time, and the counts they take */
 		assert_int_equal(pixel_sampler_init(&S, &qsx, 4, 16, 3, NULL, NULL, 0), QRT_EINVAL);
 		assert_int_equal(pixel_sampler_init(&S, &qsx, 3, 8, 3, NULL, NULL, 0), QRT_ERANGE);
-		assert_int_equal(pixel_sampler_init(&S, &oshift, 2, 1024, 3, NULL, NULL, 0),
+		assert_int_equal(pixel_sampler_init(&S, &oshift, 2, 512, 3, NULL, NULL, 0),
 				 QRT_ERANGE);
 	}
 	free(scratch);

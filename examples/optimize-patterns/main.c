@@ -3,12 +3,15 @@
  * optimize-patterns: regenerates lib/sampling/optimized_tables.c and
  * measures what the optimized patterns cost and win.
  *
- *   optimize-patterns tables OUT.c [SCALE]
+ *   optimize-patterns tables OUT.c [SCALE [KEEP]]
  *       patterns for N = 4, 8, 16, 64, 256, 1024, 4096: qrt_optimize_local
  *       with restarts from the best of several Owen-scrambled Sobol',
  *       PMJ02 and CMJ sets (and, for N <= 16, Nelder-Mead from a jittered
  *       start too); the lower edge discrepancy ships. SCALE multiplies the
- *       time budgets. A markdown summary goes to stdout.
+ *       time budgets. KEEP, a comma-separated list of sizes ("4,8,16,64"),
+ *       keeps those tables as the library has them now (make
+ *       optimized-tables keeps the talk's Nelder-Mead patterns at N <= 64:
+ *       docs/discrepancy.md says why). A markdown summary goes to stdout.
  *   optimize-patterns cost DATA [SCALE]
  *       edge discrepancy reached against optimizer time for N = 256, 1024,
  *       4096 (one run each from the tables' start), as a markdown table on
@@ -323,13 +326,55 @@ static void optimize_size(int t, double scale, struct result *r)
 	free(out);
 }
 
-static int tables(const char *path, double scale)
+/* The library's current table for size t, as it is. */
+static void keep_size(int t, struct result *r)
+{
+	size_t n = sizes[t];
+	const double *p;
+	struct qrt_optimized_info info;
+	if (qrt_optimized_pattern(n, &p, &info))
+		die("no current table to keep", QRT_EINVAL);
+	r->pts = xmalloc(2 * n * sizeof *r->pts);
+	memcpy(r->pts, p, 2 * n * sizeof *p);
+	r->edge = edge(r->pts, n);
+	r->star = star(r->pts, n);
+	qrt_discrepancy_l2(QRT_L2_STAR, r->pts, n, 2, &r->l2, NULL);
+	r->seconds = info.seconds;
+	r->evals = info.evals;
+	r->seed = info.seed;
+	r->kept = r->sweeps = 0;
+	r->method = "kept";
+	r->start = "the current table";
+	r->start_seed = info.seed;
+	r->start_value = r->edge;
+}
+
+static int kept(const char *keep, size_t n)
+{
+	const char *c = keep;
+	while (c && *c) {
+		char *end;
+		unsigned long v = strtoul(c, &end, 10);
+		if (end == c)
+			break;
+		if (v == n)
+			return 1;
+		c = *end == ',' ? end + 1 : end;
+	}
+	return 0;
+}
+
+static int tables(const char *path, double scale, const char *keep)
 {
 	static struct result r[NT];
 	size_t k, i;
 	FILE *f;
-	for (k = 0; k < NT; k++)
-		optimize_size((int)k, scale, &r[k]);
+	for (k = 0; k < NT; k++) {
+		if (kept(keep, sizes[k]))
+			keep_size((int)k, &r[k]);
+		else
+			optimize_size((int)k, scale, &r[k]);
+	}
 	f = fopen(path, "w");
 	if (!f) {
 		perror(path);
@@ -408,14 +453,21 @@ struct trace_ratio {
 
 static void record_ratio(void *ctx, const struct qrt_opt_local_status *st)
 {
+	/* The tracked value after a kept move, not st->best: that is updated
+	 * only at the exact sweeps, which with every line tracked (N up to
+	 * about 1100) come every 4096 kept moves, so it drew steps. The
+	 * tracked value is exact after each kept move (the untracked lines lie
+	 * below it; tests/test_optimize_local.c checks it against the sweep)
+	 * and never rises. */
 	struct trace_ratio *t = ctx;
+	double v = st->current;
 	int k;
 	for (k = 0; k < NCHK; k++)
-		if (st->seconds <= chk[k] && st->best < t->tr.at[k])
-			t->tr.at[k] = st->best;
-	if (st->best < t->tr.last) {
-		fprintf(t->tr.data, "%.4f %.9f %.6f\n", st->seconds, st->best, st->best / t->ref);
-		t->tr.last = st->best;
+		if (st->seconds <= chk[k] && v < t->tr.at[k])
+			t->tr.at[k] = v;
+	if (v < t->tr.last) {
+		fprintf(t->tr.data, "%.4f %.9f %.6f\n", st->seconds, v, v / t->ref);
+		t->tr.last = v;
 	}
 }
 
@@ -523,9 +575,9 @@ int main(int argc, char **argv)
 	double scale = 1.0;
 	uint64_t n = 0, seeds = 100;
 	tool_begin("optimize-patterns");
-	if (argc >= 3 && !strcmp(argv[1], "tables") &&
+	if (argc >= 3 && argc <= 5 && !strcmp(argv[1], "tables") &&
 	    (argc <= 3 || (!tool_parse_double(argv[3], &scale) && scale > 0)))
-		return tables(argv[2], scale);
+		return tables(argv[2], scale, argc == 5 ? argv[4] : NULL);
 	if (argc >= 3 && !strcmp(argv[1], "cost") &&
 	    (argc <= 3 || (!tool_parse_double(argv[3], &scale) && scale > 0)))
 		return cost(argv[2], scale);
@@ -534,7 +586,7 @@ int main(int argc, char **argv)
 	    (argc <= 3 || (!tool_parse_u64(argv[3], TOOL_DEC, &seeds) && seeds >= 1 &&
 			   seeds <= 100000)))
 		return baseline((size_t)n, (unsigned)seeds);
-	fprintf(stderr, "usage: optimize-patterns tables OUT.c [SCALE] | cost DATA [SCALE] | "
+	fprintf(stderr, "usage: optimize-patterns tables OUT.c [SCALE [KEEP]] | cost DATA [SCALE] | "
 			"baseline N [SEEDS]\n");
 	return 2;
 }
