@@ -95,6 +95,47 @@ QRT_API int qrt_discrepancy_star2d(const double *pts, size_t n, void *scratch,
 QRT_API int qrt_discrepancy_star_brute(const double *pts, size_t n, unsigned d,
 				       double *out);
 
+/** Scratch bytes qrt_discrepancy_star3d() needs for n points (about 100 n). */
+QRT_API size_t qrt_discrepancy_star3d_scratch_size(size_t n);
+
+/**
+ * 3D star discrepancy of n points (x, y, z interleaved), exact, with the
+ * box conventions above: a sweep in z in which each slab (the points below
+ * a z value) is the 2D problem with the area scaled by z, solved by the
+ * kinetic sweep of qrt_discrepancy_star2d(), and slabs whose value is
+ * bounded by their swept neighbours below the best so far are skipped.
+ * O(n^2 log^2 n) at worst, far less in practice (docs/discrepancy.md).
+ */
+QRT_API int qrt_discrepancy_star3d(const double *pts, size_t n, void *scratch,
+				   size_t scratch_size, double *out);
+
+/** Largest dimension qrt_discrepancy_star_ta() accepts. */
+#define QRT_DISCREPANCY_TA_MAX_DIM 64
+
+/** Effort of qrt_discrepancy_star_ta(). */
+struct qrt_star_ta_params {
+	uint64_t iterations; /**< steps of each search (>= 1); 10^4 to 10^5 is usual */
+	unsigned trials;     /**< independent restarts (>= 1) */
+	uint64_t seed;       /**< seeds the qrt_mwc of the walk */
+};
+
+/** Scratch bytes qrt_discrepancy_star_ta() needs (about 8 n d + 13 n);
+ * SIZE_MAX for n = 0, d = 0 or d too large. */
+QRT_API size_t qrt_discrepancy_star_ta_scratch_size(size_t n, unsigned d);
+
+/**
+ * A lower bound on the star discrepancy in any dimension 1 <= d <=
+ * QRT_DISCREPANCY_TA_MAX_DIM by threshold accepting (after Gnewuch,
+ * Wahlstrom and Winzen 2012): a random walk over the corners of the grid
+ * of point coordinates, valued at snapped boxes, for vol - count and for
+ * count - vol. Every value is that of a real box, counted exactly, so the
+ * result never exceeds qrt_discrepancy_star_brute(); it often equals it
+ * (docs/discrepancy.md). Deterministic for a seed; O(iterations trials n d).
+ */
+QRT_API int qrt_discrepancy_star_ta(const double *pts, size_t n, unsigned d,
+				    const struct qrt_star_ta_params *p, void *scratch,
+				    size_t scratch_size, double *out);
+
 /** Which L2 discrepancy qrt_discrepancy_l2() computes. */
 enum qrt_l2_kind {
 	QRT_L2_STAR = 0,       /**< Warnock's L2-star (anchored boxes) */
@@ -138,6 +179,20 @@ QRT_API int qrt_discrepancy_edge(const double *pts, size_t n, void *scratch,
  * points and corners, plus the corner-bisecting lines. No scratch.
  */
 QRT_API int qrt_discrepancy_edge_brute(const double *pts, size_t n, double *out);
+
+/** Scratch bytes qrt_discrepancy_edge_topo() needs for n points (about 48 n). */
+QRT_API size_t qrt_discrepancy_edge_topo_scratch_size(size_t n);
+
+/**
+ * The same value as qrt_discrepancy_edge() in O(n^2) time and O(n) memory:
+ * a topological sweep (Edelsbrunner and Guibas) of the arrangement of the
+ * dual lines of the points and corners, which meets every line through two
+ * of them once with the counts on each side known, plus the vertical and
+ * corner-bisecting lines. Collinear points and duplicates are handled
+ * exactly (simulation of simplicity); see lib/discrepancy/edge_topo.c.
+ */
+QRT_API int qrt_discrepancy_edge_topo(const double *pts, size_t n, void *scratch,
+				      size_t scratch_size, double *out);
 
 /**
  * The sign of the orientation of (a, b, c) (each two doubles): +1 when c is

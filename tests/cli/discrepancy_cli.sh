@@ -37,11 +37,22 @@ expect 2 ":1: not a finite number: 'nan'" $QRT discrepancy mixture "$T/nan"
 : > "$T/empty"
 expect 2 'no points' $QRT discrepancy star "$T/empty"
 printf '0.1 0.2 0.3\n' > "$T/three"
-expect 2 'use --algorithm brute' $QRT discrepancy star --algorithm fast "$T/three"
 expect 0 '^0.99399999999999999$' $QRT discrepancy star "$T/three"
+expect 0 '^0.99399999999999999$' $QRT discrepancy star --algorithm fast "$T/three"
+expect 0 '^0.99399999999999999$' $QRT discrepancy star --algorithm brute "$T/three"
+expect 0 '^0.99399999999999999$' $QRT discrepancy star --algorithm ta "$T/three"
+printf '0.1 0.2 0.3 0.4\n0.5 0.5 0.5 0.5\n' > "$T/four"
+expect 2 'use --algorithm brute, or ta' $QRT discrepancy star --algorithm fast "$T/four"
+expect 0 '^0.9375$' $QRT discrepancy star "$T/four"
+expect 0 '^0.9375$' $QRT discrepancy star --algorithm ta --iterations 300 --trials 2 --seed 5 "$T/four"
+expect 2 'iterations wants a count' $QRT discrepancy star --algorithm ta --iterations 0 "$T/four"
+expect 2 'an edge algorithm' $QRT discrepancy star --algorithm topo "$T/four"
+expect 2 'a star algorithm' $QRT discrepancy edge --algorithm ta "$T/corner"
+expect 0 '^0.97999999999999998$' $QRT discrepancy edge --algorithm topo "$T/corner"
+expect 0 '^0.97999999999999998$' $QRT discrepancy edge --algorithm sweep "$T/corner"
 expect 2 'must have 2 coordinates' $QRT discrepancy edge "$T/three"
 expect 2 "unknown measure 'foo'" $QRT discrepancy foo "$T/one"
-expect 2 'fast or brute' $QRT discrepancy star --algorithm slow "$T/one"
+expect 2 'fast, topo, sweep, brute or ta' $QRT discrepancy star --algorithm slow "$T/one"
 expect 2 'L2 measures only' $QRT discrepancy star --squared "$T/one"
 # stdin, and '-' for stdin
 out=$(printf '0.5\n' | $QRT discrepancy star -) || bad "stdin"
@@ -64,12 +75,29 @@ expect 2 '--metric wants edge or star' $QRT optimize -n 4 --metric area
 $QRT optimize -n 4 --metric star --evals 300 > "$T/o3" 2>/dev/null || bad "optimize star"
 [ "$(grep -vc '^#' "$T/o3")" = 4 ] || bad "optimize star output"
 
+# optimize --method local: deterministic with --evals, and truthful
+$QRT optimize -n 40 --method local --evals 3000 --seed 4 --out "$T/l1" 2>/dev/null || bad "local"
+$QRT optimize -n 40 --method local --evals 3000 --seed 4 --out "$T/l2" 2>/dev/null || bad "local"
+cmp -s "$T/l1" "$T/l2" || bad "optimize --method local --evals not deterministic"
+claimed=$(head -1 "$T/l1" | sed 's/.*edge discrepancy \([0-9.e-]*\) after.*/\1/')
+actual=$($QRT discrepancy edge "$T/l1")
+[ "$claimed" = "$actual" ] || bad "optimize local claims $claimed, the file measures $actual"
+$QRT optimize -n 40 --method local --evals 3000 --seed 4 --start "$T/l1" --out "$T/l3" \
+	2>/dev/null || bad "local from --start"
+again=$(head -1 "$T/l3" | sed 's/.*edge discrepancy \([0-9.e-]*\) after.*/\1/')
+awk -v a="$again" -v c="$claimed" 'BEGIN { exit !(a <= c + 1e-6) }' || \
+	bad "local from its own result got worse: $again > $claimed"
+expect 2 'simplex or local' $QRT optimize -n 8 --method annealing
+expect 2 'edge discrepancy only' $QRT optimize -n 8 --method local --metric star
+expect 2 'step wants a number' $QRT optimize -n 8 --method local --step 0
+expect 2 'wants 2 .. ' $QRT optimize -n 1 --method local
+
 # the shipped tables through `qrt sample optimized`
 $QRT sample optimized -n 16 > "$T/s16" || bad "sample optimized -n 16"
 [ "$(wc -l < "$T/s16")" = 16 ] || bad "sample optimized -n 16: not 16 lines"
 v=$($QRT discrepancy edge "$T/s16") || bad "edge of the optimized table"
 awk -v v="$v" 'BEGIN { exit !(v > 0 && v < 0.15) }' || bad "optimized 16 edge $v"
-expect 2 'no table for -n 5; there are 4 8 16 64 256' $QRT sample optimized -n 5
+expect 2 'no table for -n 5; there are 4 8 16 64 256 1024 4096' $QRT sample optimized -n 5
 
 [ $fail = 0 ] && echo "discrepancy cli: all checks passed"
 exit $fail
