@@ -13,12 +13,19 @@
 #include "qrt/discrepancy.h"
 #include "qrt/optimize.h"
 
+/* The edge discrepancy as the optimizer measures it (the topological
+ * sweep), checked against the angular sweep: the two agree to rounding (on
+ * x87 builds they can differ in the last bits, so "reports truthfully" is
+ * exact equality with the optimizer's own measure). */
 static double edge_of(const double *p, size_t n)
 {
-	size_t ss = qrt_discrepancy_edge_scratch_size(n);
-	void *s = malloc(ss);
-	double v = -1;
-	assert_int_equal(qrt_discrepancy_edge(p, n, s, ss, &v), 0);
+	size_t ss = qrt_discrepancy_edge_topo_scratch_size(n);
+	size_t sa = qrt_discrepancy_edge_scratch_size(n);
+	void *s = malloc(ss > sa ? ss : sa);
+	double v = -1, va = -1;
+	assert_int_equal(qrt_discrepancy_edge_topo(p, n, s, ss, &v), 0);
+	assert_int_equal(qrt_discrepancy_edge(p, n, s, sa, &va), 0);
+	assert_true(fabs(v - va) <= 1e-12);
 	free(s);
 	return v;
 }

@@ -78,7 +78,9 @@ $QRT optimize -n 4 --metric star --evals 300 > "$T/o3" 2>/dev/null || bad "optim
 # optimize --method local: deterministic with --evals, and truthful
 $QRT optimize -n 40 --method local --evals 3000 --seed 4 --out "$T/l1" 2>/dev/null || bad "local"
 $QRT optimize -n 40 --method local --evals 3000 --seed 4 --out "$T/l2" 2>/dev/null || bad "local"
-cmp -s "$T/l1" "$T/l2" || bad "optimize --method local --evals not deterministic"
+# the points, not the header (which gives the run time: under qemu it varies)
+grep -v '^#' "$T/l1" > "$T/l1p"; grep -v '^#' "$T/l2" > "$T/l2p"
+[ -s "$T/l1p" ] && cmp -s "$T/l1p" "$T/l2p" || bad "optimize --method local --evals not deterministic"
 claimed=$(head -1 "$T/l1" | sed 's/.*edge discrepancy \([0-9.e-]*\) after.*/\1/')
 actual=$($QRT discrepancy edge "$T/l1")
 [ "$claimed" = "$actual" ] || bad "optimize local claims $claimed, the file measures $actual"
