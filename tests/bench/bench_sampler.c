@@ -16,25 +16,7 @@
 
 /* The thread's CPU clock (the machine is shared; a wall clock counts other
  * processes' time slices); the best of REPS runs. */
-static double cpu_ns(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-	return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
-}
-#define CPU_BEST_NS(reps, body_stmt, out_ns)                                   \
-	do {                                                                   \
-		int r_;                                                        \
-		double best_ = 1e300;                                          \
-		for (r_ = 0; r_ < (reps); r_++) {                              \
-			double t0_ = cpu_ns(), dt_;                            \
-			body_stmt;                                             \
-			dt_ = cpu_ns() - t0_;                                  \
-			if (dt_ < best_)                                       \
-				best_ = dt_;                                   \
-		}                                                              \
-		(out_ns) = best_;                                              \
-	} while (0)
+/* timed by CPU_BEST_NS (bench/bench.h): the thread's CPU clock */
 
 #define PLAN "pixel time lens light0 bsdf0 rr0"
 #define W 64

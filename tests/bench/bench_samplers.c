@@ -11,30 +11,8 @@
 
 #define REPS 5
 
-/*
- * Timed by the thread's CPU clock, not the wall clock: the build machine is
- * shared, and a wall clock there counts other processes' time slices. The
- * best of REPS runs, as BENCH_BEST_NS does.
- */
-static double cpu_ns(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-	return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
-}
-#define CPU_BEST_NS(reps, body_stmt, out_ns)                                   \
-	do {                                                                   \
-		int r_;                                                        \
-		double best_ = 1e300;                                          \
-		for (r_ = 0; r_ < (reps); r_++) {                              \
-			double t0_ = cpu_ns(), dt_;                            \
-			body_stmt;                                             \
-			dt_ = cpu_ns() - t0_;                                  \
-			if (dt_ < best_)                                       \
-				best_ = dt_;                                   \
-		}                                                              \
-		(out_ns) = best_;                                              \
-	} while (0)
+/* Timed by CPU_BEST_NS (bench/bench.h): the best of REPS runs by the
+ * thread's CPU clock, not the wall clock (the build machine is shared). */
 
 /* The baseline: one division per digit, the reversed digits and b^-n
  * accumulated in floating point, clamped below 1 at the end. */
