@@ -14,9 +14,8 @@
 
 #define REPS 7
 
-/* The thread's CPU clock (the machine is shared; a wall clock counts other
- * processes' time slices); the best of REPS runs. */
-/* timed by CPU_BEST_NS (bench/bench.h): the thread's CPU clock */
+/* Timed by CPU_BEST_NS (bench/bench.h): the best of REPS runs by the
+ * thread's CPU clock (the machine is shared). */
 
 #define PLAN "pixel time lens light0 bsdf0 rr0"
 #define W 64
